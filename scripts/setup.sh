@@ -22,7 +22,7 @@ find_python() {
 }
 
 stamp="$VENV/.orca-installed"
-hash=$(cat requirements.lock pyproject.toml | sha256sum | cut -d' ' -f1)
+hash=$(cat requirements.lock pyproject.toml plugins/*/pyproject.toml | sha256sum | cut -d' ' -f1)
 if [[ ! -f "$stamp" || "$(cat "$stamp")" != "$hash" ]]; then
   if [[ ! -x "$VENV/bin/python" ]]; then
     PY=$(find_python) || { echo "setup: Python 3.12 not found (lerobot 0.5+ needs it): install it, e.g. 'pyenv install 3.12'" >&2; exit 1; }
@@ -33,6 +33,10 @@ if [[ ! -f "$stamp" || "$(cat "$stamp")" != "$hash" ]]; then
   echo "setup: installing the locked dependency set (requirements.lock)"
   "$VENV/bin/uv" pip sync --python "$VENV/bin/python" requirements.lock
   "$VENV/bin/uv" pip install --python "$VENV/bin/python" --no-deps -e .
+  # LeRobot plugins (LeRobot's CLIs find installed distributions named lerobot_robot_* etc.)
+  for plugin in plugins/*/; do
+    "$VENV/bin/uv" pip install --python "$VENV/bin/python" --no-deps -e "$plugin"
+  done
   echo "$hash" > "$stamp"
 fi
 

@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from typing import Any
 
+from orca.core.types import HandFrame
 from orca.errors import OrcaError
 from orca.pipeline.component import Component, Inputs, RunContext
 
@@ -33,6 +34,24 @@ def make_source(name: str, overrides: Sequence[str] = (), params: Mapping[str, A
     if comp is None or "hand" not in comp.output_ports():
         raise OrcaError(f"source={name} gives no HandFrames to publish: use webcam, video, quest, quest_hts or manus")
     return comp
+
+
+def paced_frames(source: Component, stop: threading.Event) -> Iterator[HandFrame | None]:
+    """The HandFrames of a started ``source`` as they come (None where a read or step gave none), until ``stop``
+    is set or the source finishes.  A stepped source (synthetic, replay) is paced at its own ``rate_hz`` (60 Hz
+    if unset); a blocking one (webcam, Quest, gRPC) paces itself."""
+    period = 1.0 / float(getattr(source.config, "rate_hz", None) or 60.0)
+    next_step = time.monotonic()
+    while not stop.is_set() and not source.finished():
+        if source.blocking:
+            out = source.read()
+        else:
+            now = time.monotonic()
+            if now < next_step:
+                time.sleep(next_step - now)
+            next_step = max(next_step + period, time.monotonic() - period)
+            out = source.step(Inputs({}, {}), time.monotonic())
+        yield out.get("hand") if out else None
 
 
 class Publisher:
@@ -60,26 +79,13 @@ class Publisher:
         self.source.start()
         self.client.start()
         t0 = next_status = time.monotonic()
-        # a stepped source (synthetic, replay) is paced at its own rate; a blocking one paces itself
-        period = 1.0 / float(getattr(self.source.config, "rate_hz", None) or 60.0)
-        next_step = t0
         try:
-            while not self._stop.is_set():
+            for frame in paced_frames(self.source, self._stop):
                 now = time.monotonic()
                 if duration_s is not None and now - t0 >= duration_s:
                     break
                 if max_frames is not None and self.published >= max_frames:
                     break
-                if self.source.finished():
-                    break
-                if self.source.blocking:
-                    out = self.source.read()
-                else:
-                    if now < next_step:
-                        time.sleep(next_step - now)
-                    next_step = max(next_step + period, time.monotonic() - period)
-                    out = self.source.step(Inputs({}, {}), time.monotonic())
-                frame = out.get("hand") if out else None
                 if frame is not None:
                     self.client.publish(frame)
                     self.published += 1
