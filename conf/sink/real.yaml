@@ -11,3 +11,9 @@ bus_retries: 2
 fast_read: true
 max_current_ma: null    # null = the hand model's max_current_ma
 move_to_neutral: false
+cameras: null           # recorded cameras, {name: OpenCV index | /dev/video path | URL}, e.g. {top: 0, wrist: 2}
+camera_width: 224       # published (stored) image size: centre crop to this aspect, then resize
+camera_height: 224
+capture_width: 640      # resolution and rate requested from each camera
+capture_height: 480
+capture_fps: 30

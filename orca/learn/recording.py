@@ -57,7 +57,8 @@ def recording_overrides(overrides: Sequence[str]) -> tuple[list[str], list[str]]
     if not _selected(out, "sink") and sim_task:
         out.insert(0, "sink=sim")
         notes.append("sink=sim (a simulation task)")
-    if not _selected(out, "source") and sim_task and task_name == "cube":
+    sink_choice = _value(out, "sink")
+    if not _selected(out, "source") and sim_task and task_name == "cube" and sink_choice in (None, "sim"):
         out.insert(0, "source=expert")
         notes.append("source=expert (scripted demonstrations; pass source=<teleop source> to teleoperate)")
     composed = compose(out)
@@ -83,6 +84,20 @@ def recording_overrides(overrides: Sequence[str]) -> tuple[list[str], list[str]]
         if not _given(out, "sink.camera_rate_hz"):
             out.append("sink.camera_rate_hz=null")  # a frame every tick: the pipeline ticks at the dataset fps
         for key in ("camera_width", "camera_height"):  # the sink renders at the size the dataset stores
+            if key in task and not _given(out, f"sink.{key}"):
+                out.append(f"sink.{key}={int(task[key])}")
+    if sink_type == "real":
+        cams = list(rec.get("cameras") or task.get("cameras") or [])
+        have = dict((composed.get("sink") or {}).get("cameras") or {})
+        missing = [c for c in cams if c not in have]
+        if missing:
+            raise OrcaError(
+                f"task '{task_name}' records camera '{missing[0]}' but sink=real has no camera by that name: give "
+                f"every camera its OpenCV index or /dev/video path, e.g. "
+                f"'sink.cameras={{{','.join(f'{c}:{i}' for i, c in enumerate(cams))}}}', or record fewer with "
+                f"recorder.cameras=[{','.join(c for c in cams if c in have)}]"
+            )
+        for key in ("camera_width", "camera_height"):  # the sink resizes to the size the dataset stores
             if key in task and not _given(out, f"sink.{key}"):
                 out.append(f"sink.{key}={int(task[key])}")
     if source_type == "expert" and not _given(out, "pipeline.deterministic"):

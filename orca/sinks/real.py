@@ -31,6 +31,14 @@ class RealSinkConfig(ComponentConfig):
     fast_read: bool = Field(True, description="Dynamixel FAST_SYNC_READ (firmware v46+), with fallback")
     max_current_ma: float | None = Field(None, gt=0, description="effort cap per motor (mA); null = the model's")
     move_to_neutral: bool = Field(False, description="move to the neutral pose (clamped, interpolated) at start")
+    cameras: dict[str, int | str] | None = Field(
+        None, description="cameras published as Image ports: {name: OpenCV index, /dev/video path or URL}"
+    )
+    camera_width: int = Field(224, ge=16, le=1920, description="published image width (px; centre crop + resize)")
+    camera_height: int = Field(224, ge=16, le=1080, description="published image height (px)")
+    capture_width: int = Field(640, gt=0, description="resolution requested from each camera (px)")
+    capture_height: int = Field(480, gt=0, description="resolution requested from each camera (px)")
+    capture_fps: float = Field(30.0, gt=0, description="frame rate requested from each camera")
 
 
 @register("sink", "real")
@@ -39,6 +47,11 @@ class RealSink(HandSink):
 
     Config = RealSinkConfig
     config: RealSinkConfig
+
+    def output_ports(self) -> dict[str, type]:
+        from orca.core.types import Image
+
+        return {**super().output_ports(), **{cam: Image for cam in self.config.cameras or {}}}
 
     def make_hand(self) -> BaseHand:
         from orca.hardware.hand import HardwareOptions, OrcaHand
@@ -71,6 +84,26 @@ class RealSink(HandSink):
         self.last_command = None
         self.commands = 0
         self.watchdog = CommandWatchdog(self.config.watchdog_s)
+        self.cameras = self._open_cameras()
+
+    def _open_cameras(self) -> list[Any]:
+        from orca.hardware.cameras import CameraStream
+
+        c = self.config
+        streams: list[Any] = []
+        try:
+            for name, device in (c.cameras or {}).items():
+                cam = CameraStream(name, device, width=c.camera_width, height=c.camera_height,
+                                   capture_width=c.capture_width, capture_height=c.capture_height, fps=c.capture_fps)  # fmt: skip
+                cam.start()
+                streams.append(cam)
+        except BaseException:
+            for cam in streams:
+                cam.stop()
+            self.safe_stop()
+            self.hand.disconnect()
+            raise
+        return streams
 
     def step(self, inputs: Inputs, t: float) -> Mapping[str, Any] | None:
         from orca.core.types import Observation
@@ -83,8 +116,11 @@ class RealSink(HandSink):
         elif self.watchdog.expired():
             self.hand.hold()
         state = self.hand.command(cmd)  # type: ignore[attr-defined] - goals + read in one bus transaction
-        return {"observation": Observation(state=state, action=self.last_command, time=t,
-                                           task=str(self.ctx.task.get("text", "")))}  # fmt: skip
+        images = {cam.name: cam.latest() for cam in self.cameras}  # the newest frame of each camera
+        out: dict[str, Any] = dict(images)
+        out["observation"] = Observation(state=state, action=self.last_command, time=t,
+                                         task=str(self.ctx.task.get("text", "")), images=images)  # fmt: skip
+        return out
 
     def safe_stop(self) -> None:
         hand = getattr(self, "hand", None)
@@ -95,6 +131,11 @@ class RealSink(HandSink):
         finally:
             hand.disable_torque()
 
+    def stop(self) -> None:
+        for cam in getattr(self, "cameras", []):
+            cam.stop()
+        super().stop()
+
     def stats(self) -> dict[str, float]:
         out = super().stats()
         hand = getattr(self, "hand", None)
@@ -103,4 +144,6 @@ class RealSink(HandSink):
         wd = getattr(self, "watchdog", None)
         if wd is not None:
             out["watchdog_trips"] = float(wd.trips)
+        for cam in getattr(self, "cameras", []):
+            out[f"camera_{cam.name}_frames"] = float(cam.frames)
         return out

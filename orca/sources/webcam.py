@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
 import numpy as np
 from pydantic import Field
@@ -28,33 +27,10 @@ class WebcamSource(MediaPipeSource):
     config: WebcamConfig
 
     def _open(self) -> None:
-        import cv2
+        from orca.hardware.cameras import open_capture
 
-        from cv2.utils import logging as cv_log
-
-        cam = self.config.camera
-        is_path = not (isinstance(cam, int) or str(cam).isdigit() or "://" in str(cam))
-        if is_path and not Path(str(cam)).exists():
-            raise OrcaError(
-                f"cannot open camera {cam!r}: no such device; set source.camera= to an index (0, 1, …) "
-                "or a path from `ls /dev/video*`"
-            )
-        level = cv_log.getLogLevel()
-        cv_log.setLogLevel(cv_log.LOG_LEVEL_SILENT)  # a missing camera is our one-line error, not OpenCV's log
-        try:
-            self._cap = cv2.VideoCapture(int(cam) if isinstance(cam, int) or str(cam).isdigit() else str(cam))
-        finally:
-            cv_log.setLogLevel(level)
-        if not self._cap.isOpened():
-            self._cap.release()
-            raise OrcaError(
-                f"cannot open camera {cam!r}: check source.camera= (an index, or a path from `ls /dev/video*`) "
-                "and that no other program holds it"
-            )
-        self._cap.set(cv2.CAP_PROP_FRAME_WIDTH, self.config.width)
-        self._cap.set(cv2.CAP_PROP_FRAME_HEIGHT, self.config.height)
-        self._cap.set(cv2.CAP_PROP_FPS, self.config.fps)
-        self._cap.set(cv2.CAP_PROP_BUFFERSIZE, 1)
+        c = self.config
+        self._cap = open_capture(c.camera, c.width, c.height, c.fps, key="source.camera")
         self._failures = 0
 
     def _grab(self) -> tuple[np.ndarray, float] | None:

@@ -220,3 +220,40 @@ def test_doctor_names_the_baud_rate_the_user_gave(dxl_emu, tmp_path):
     r = CliRunner().invoke(cli("doctor"), ["--port", dxl_emu.port, "--baudrate", "57600",
                                            "--calibration", str(tmp_path / "x.yaml")])  # fmt: skip
     assert "baud, --baudrate 57600 says 57600: pass --baudrate" in r.output, r.output
+
+
+def test_orca_record_on_the_real_hand_with_opencv_cameras(calibrated, tmp_path):
+    """`orca record task=cube sink=real` stores the real sink's OpenCV camera images (video files as devices)."""
+    from orca.learn.recording import record
+
+    from .test_cameras import _video
+
+    emu, path = calibrated("dynamixel")
+    top = _video(tmp_path / "top.mp4", (0, 0, 255))
+    wrist = _video(tmp_path / "wrist.mp4", (255, 0, 0))
+    root = tmp_path / "ds"
+    result = record(["task=cube", "source=poses", "source.rate_hz=30", "task.camera_width=32", "task.camera_height=32",
+                     "recorder.episode_time_s=1.0", "recorder.end_on_success=false", "sink=real", f"sink.port={emu.port}",
+                     f"sink.calibration_path={path}", f"sink.cameras={{top:{top},wrist:{wrist}}}",
+                     f"recorder.root={root}", "recorder.num_episodes=1", "recorder.keyboard=false"],
+                    status=False)  # fmt: skip
+    assert result.episodes_saved == 1
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    ds = LeRobotDataset("local/test", root=root, video_backend="pyav")
+    assert ds.num_episodes == 1 and ds.num_frames >= 20  # ~1 s at 30 fps
+    frame = ds[ds.num_frames // 2]
+    assert tuple(frame["observation.images.top"].shape) == (3, 32, 32)
+    assert frame["observation.images.top"][0].mean() > 0.7  # red, from the OpenCV camera
+    assert frame["observation.images.wrist"][2].mean() > 0.7  # blue
+    assert not any(m.torque for m in emu.motors)
+
+
+def test_orca_record_on_the_real_hand_needs_its_cameras_named():
+    from orca.errors import OrcaError
+    from orca.learn.recording import recording_overrides
+
+    with pytest.raises(OrcaError, match=r"camera 'top' but sink=real has no camera .*'sink\.cameras=\{top:0,wrist:1\}'"):
+        recording_overrides(["task=cube", "sink=real", "sink.cameras={wrist:0}"])
+    out, _ = recording_overrides(["task=cube", "sink=real", "sink.cameras={top:0,wrist:2}", "source=poses"])
+    assert "sink.camera_width=224" in out and not any(o.startswith("source=expert") for o in out)
