@@ -154,9 +154,10 @@ def _dataset_summary(root: Path) -> dict:
 
 
 def _final_loss(run: Path) -> float | None:
-    """The last logged training loss, from lerobot's checkpoint state (None when not recorded)."""
-    f = run / "checkpoints" / "last" / "training_state" / "training_step.json"
-    return json.loads(f.read_text()).get("loss") if f.is_file() else None
+    """The last logged training loss (``loss.csv``, written by ``orca.learn.train``; None when absent)."""
+    f = run / "loss.csv"
+    rows = f.read_text().splitlines()[1:] if f.is_file() else []
+    return float(rows[-1].split(",")[1]) if rows else None
 
 
 def _machine() -> dict:

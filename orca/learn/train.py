@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import contextlib
 import json
+import logging
+import re
 import sys
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -187,6 +189,64 @@ class TrainResult:
     steps: int
     seconds: float
     command: str
+    losses: list[tuple[int, float]] = field(default_factory=list)  # (step, training loss) at each log line
+
+
+class LossLog(logging.Handler):
+    """Collects (step, loss) from lerobot's training log lines (``step:200 smpl:1K ... loss:1.234 ...``).
+
+    lerobot prints big step numbers rounded (``step:2K``), so a step that is not a plain integer is counted on
+    from the previous one by ``log_freq``."""
+
+    _STEP = re.compile(r"\bstep:(\S+)")
+    _LOSS = re.compile(r"\bloss:([-+0-9.eE]+|nan|inf)")
+
+    def __init__(self, log_freq: int) -> None:
+        super().__init__(logging.INFO)
+        self.log_freq = int(log_freq)
+        self.points: list[tuple[int, float]] = []
+
+    def emit(self, record: logging.LogRecord) -> None:
+        try:
+            self.feed(record.getMessage())
+        except Exception:  # noqa: BLE001 - a log line we cannot read is not a training failure
+            pass
+
+    def feed(self, line: str) -> None:
+        step, loss = self._STEP.search(line), self._LOSS.search(line)
+        if not (step and loss):
+            return
+        token = step.group(1)
+        if token.isdigit():
+            n = int(token)
+        else:
+            n = (self.points[-1][0] if self.points else 0) + self.log_freq
+        self.points.append((n, float(loss.group(1))))
+
+    def write(self, out_dir: Path) -> Path | None:
+        """``loss.csv`` and a ``loss.png`` picture of the curve in ``out_dir``; the picture's path."""
+        if not self.points:
+            return None
+        out_dir.mkdir(parents=True, exist_ok=True)
+        (out_dir / "loss.csv").write_text("step,loss\n" + "".join(f"{n},{v:.6g}\n" for n, v in self.points))
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(6.4, 3.2), dpi=110)
+        steps, values = zip(*self.points, strict=True)
+        ax.plot(steps, values, color="tab:blue", lw=1.3)
+        ax.set_yscale("log")
+        ax.set_xlabel("training step")
+        ax.set_ylabel("loss (log scale)")
+        ax.set_title("lerobot-train loss")
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        path = out_dir / "loss.png"
+        fig.savefig(path)
+        plt.close(fig)
+        return path
 
 
 def train(settings: TrainSettings, *, echo: Any = print) -> TrainResult:
@@ -209,6 +269,9 @@ def train(settings: TrainSettings, *, echo: Any = print) -> TrainResult:
 
     register_third_party_plugins()
     started = time.perf_counter()
+    losses = LossLog(settings.log_freq)
+    root_log = logging.getLogger()
+    root_log.addHandler(losses)
     with _argv(args):
         try:
             lerobot_train.train()
@@ -220,9 +283,14 @@ def train(settings: TrainSettings, *, echo: Any = print) -> TrainResult:
                 ) from None
         except FileNotFoundError as e:
             raise OrcaError(f"training could not find {e.filename or e}: check dataset.root / policy.path") from None
+        finally:
+            root_log.removeHandler(losses)
     seconds = time.perf_counter() - started
     ckpt = settings.output_dir / "checkpoints" / "last" / "pretrained_model"
     if not (ckpt / "config.json").is_file():
         raise OrcaError(f"training ended without a checkpoint in {ckpt.parent}: see lerobot's log above")
+    picture = losses.write(settings.output_dir)
+    if picture is not None:
+        echo(f"loss curve: {picture}")
     echo(f"checkpoint: {ckpt}  (evaluate: orca eval task=cube policy.path={ckpt})")
-    return TrainResult(settings.output_dir, ckpt, settings.steps, seconds, cmd)
+    return TrainResult(settings.output_dir, ckpt, settings.steps, seconds, cmd, losses.points)

@@ -19,6 +19,22 @@ def test_few_step_training_writes_a_lerobot_checkpoint(trained, recorded):
     assert (trained / "policy_preprocessor.json").is_file() and (trained / "policy_postprocessor.json").is_file()
     train_cfg = json.loads((trained / "train_config.json").read_text())
     assert train_cfg["dataset"]["root"] == str(recorded) and train_cfg["steps"] == 2
+    run_dir = trained.parents[2]  # <output_dir>/checkpoints/last/pretrained_model
+    rows = (run_dir / "loss.csv").read_text().splitlines()
+    assert rows[0] == "step,loss" and [r.split(",")[0] for r in rows[1:]] == ["1", "2"]  # log_freq=1
+    assert all(np.isfinite(float(r.split(",")[1])) for r in rows[1:])
+    assert (run_dir / "loss.png").stat().st_size > 1000
+
+
+def test_loss_log_reads_lerobots_lines_and_rounded_steps():
+    from orca.learn.train import LossLog
+
+    log = LossLog(log_freq=500)
+    log.feed("step:500 smpl:4K ep:20 epch:2.81 loss:1.250 grdn:12.1 lr:1.0e-05 l1_loss:0.301 kld_loss:0.09")
+    log.feed("Training:  50%|#####     | 1000/2000")  # not a metrics line
+    log.feed("step:1K smpl:8K ep:40 epch:5.62 loss:0.731 grdn:9.0 lr:1.0e-05 l1_loss:0.2")
+    log.feed("step:2K smpl:16K ep:80 epch:11.2 loss:0.402 l1_loss:0.1")  # not a plain integer: counted on
+    assert log.points == [(500, 1.25), (1000, 0.731), (1500, 0.402)]
 
 
 def test_eval_reports_success_rate_with_interval_and_videos(trained, tmp_path):
