@@ -161,14 +161,10 @@ def _final_loss(run: Path) -> float | None:
 
 
 def _machine() -> dict:
-    model = "unknown"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                model = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
+    sys.path.insert(0, str(REPO / "benchmarks"))
+    from _machine import cpu_model
+
+    model = cpu_model()
     import lerobot
     import torch
 
