@@ -112,26 +112,73 @@ def main() -> None:
         results["train"] = prev.get("train", {})
     results["train"]["final_loss"] = _final_loss(run)
 
-    # 3. closed-loop evaluation
-    from orca.learn.evaluate import run_eval
+    # 3. closed-loop evaluation (reused when this checkpoint was already evaluated)
+    from orca.learn.evaluate import EvalSettings, run_eval
 
-    say(f"evaluating {args.rollouts} rollouts")
-    started = time.perf_counter()
-    report, eval_dir = run_eval([
-        "task=cube", f"policy.path={ckpt}", f"eval.episodes={args.rollouts}", f"eval.episode_s={args.episode_s}",
-        f"eval.output_dir={out / 'eval'}", f"policy.device={args.device}",
-    ], echo=say)  # fmt: skip
-    lo, hi = report.interval
-    results["eval"] = {
-        "successes": report.successes, "episodes": report.n, "success_rate": report.rate, "wilson95": [lo, hi],
-        "mean_final_alignment": sum(e.final.get("alignment", 0.0) for e in report.episodes) / report.n,
-        "best_alignment_per_episode": [max(e.curve) if e.curve else None for e in report.episodes],
-        "time_to_success_s": [e.time_to_success_s for e in report.episodes], "wall_s": time.perf_counter() - started,
-        "report": str(eval_dir / "report.json"),
-    }  # fmt: skip
+    prev = json.loads((out / "results.json").read_text()) if (out / "results.json").is_file() else {}
+    done = prev.get("eval") or {}
+    if done.get("episodes") == args.rollouts and Path(done.get("report", "")).is_file():
+        say(f"reusing the evaluation in {done['report']}")
+        results["eval"] = done
+    else:
+        say(f"evaluating {args.rollouts} rollouts")
+        started = time.perf_counter()
+        report, eval_dir = run_eval([
+            "task=cube", f"policy.path={ckpt}", f"eval.episodes={args.rollouts}", f"eval.episode_s={args.episode_s}",
+            f"eval.output_dir={out / 'eval'}", f"policy.device={args.device}",
+        ], echo=say)  # fmt: skip
+        lo, hi = report.interval
+        results["eval"] = {
+            "successes": report.successes, "episodes": report.n, "success_rate": report.rate, "wilson95": [lo, hi],
+            "mean_final_alignment": sum(e.final.get("alignment", 0.0) for e in report.episodes) / report.n,
+            "best_alignment_per_episode": [max(e.curve) if e.curve else None for e in report.episodes],
+            "time_to_success_s": [e.time_to_success_s for e in report.episodes],
+            "wall_s": time.perf_counter() - started, "report": str(eval_dir / "report.json"),
+            "seeds": [e.seed for e in report.episodes],
+        }  # fmt: skip
+        _save(out, results)
+
+    # 4. the floor: a policy that holds the hand still, on the same held-out seeds
+    base = hold_baseline(args.rollouts, args.episode_s, seed=EvalSettings().seed)
+    results["hold_baseline"] = {"successes": base.successes, "episodes": base.n, "success_rate": base.rate,
+                                "wilson95": list(base.interval), "seeds": [e.seed for e in base.episodes]}  # fmt: skip
     _save(out, results)
     print(json.dumps(results, indent=2))
-    say(f"{report.summary()}  (results in {out / 'results.json'})")
+    ev = results["eval"]
+    say(f"ACT {ev['successes']}/{ev['episodes']} (hold-still baseline {base.successes}/{base.n})  "
+        f"(results in {out / 'results.json'})")
+
+
+class HoldStill:
+    """The floor a learnt policy must clear: command the measured joint positions (the hand stays as it is)."""
+
+    def reset(self) -> None:
+        pass
+
+    def select_action(self, observation, task=None, images=None, model=None):  # noqa: ANN001, ANN201
+        return observation.state
+
+
+def hold_baseline(episodes: int, episode_s: float, seed: int):  # noqa: ANN201 - EvalReport
+    """``HoldStill`` through the same sink (sim, the cube task, 30 fps) and seeds as the policy's evaluation."""
+    from orca.config import compose, load_hand, to_dict
+    from orca.learn.evaluate import evaluate
+    from orca.learn.tasks import episode_resetter, task_metrics
+    from orca.pipeline import make_component
+    from orca.pipeline.component import RunContext
+    from orca.pipeline.timing import SimClock
+
+    cfg = compose(["task=cube", "sink=sim"])
+    task = to_dict(cfg.task)
+    ctx = RunContext(hand=load_hand(cfg), rate_hz=30.0, deterministic=True, clock=SimClock(), task=task)
+    sink = make_component("sink", to_dict(cfg.sink), ctx)
+    sink.start()
+    try:
+        return evaluate(HoldStill(), sink, episodes=episodes, episode_s=episode_s, seed=seed,
+                        metrics=lambda obs: task_metrics(obs, task), resetter=episode_resetter(sink))  # fmt: skip
+    finally:
+        sink.safe_stop()
+        sink.stop()
 
 
 def _policy_config(name: str, overrides: list[str]) -> dict:
