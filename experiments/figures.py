@@ -79,6 +79,10 @@ def main() -> None:
     img = Path(sys.argv[2]) if len(sys.argv) > 2 else REPO / "docs" / "img"
     img.mkdir(parents=True, exist_ok=True)
     print(dataset_strip(exp / "dataset", img / "learn_dataset.png"))
+    loss = exp / "train" / "loss.png"  # written by orca.learn.train
+    if loss.is_file():
+        (img / "learn_loss.png").write_bytes(loss.read_bytes())
+        print(img / "learn_loss.png")
     report = exp / "eval" / "report.json"
     if report.is_file():
         print(rollout_strip(report, img / "learn_rollout.png"))
