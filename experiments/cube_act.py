@@ -150,13 +150,19 @@ def main() -> None:
 
 
 class HoldStill:
-    """The floor a learnt policy must clear: command the measured joint positions (the hand stays as it is)."""
+    """The floor a learnt policy must clear: keep commanding the episode's first measured pose (the hand holds
+    the pose the reset left it in; commanding each new measurement instead would let it sag under the cube)."""
+
+    def __init__(self) -> None:
+        self.pose = None
 
     def reset(self) -> None:
-        pass
+        self.pose = None
 
     def select_action(self, observation, task=None, images=None, model=None):  # noqa: ANN001, ANN201
-        return observation.state
+        if self.pose is None:
+            self.pose = observation.state
+        return self.pose
 
 
 def hold_baseline(episodes: int, episode_s: float, seed: int):  # noqa: ANN201 - EvalReport
