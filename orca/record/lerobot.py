@@ -119,7 +119,7 @@ class LeRobotRecorder(Recorder):
         self._images: dict[str, Image] = {}
         self._bundle_images: dict[str, Image] = {}
         self._prev: tuple[Observation, dict[str, Image]] | None = None
-        self._next_frame_t = 0.0
+        self._last_slot = 0
         self._episode_start_t = 0.0
         self._phase_t = 0.0
         self._bundles_in_phase = 0
@@ -411,19 +411,21 @@ class LeRobotRecorder(Recorder):
             self._discard("discarded by key")
             self._reset_scene(t, redo=True)
             return
-        period = 1.0 / self.contract.fps
-        if t + 1e-9 >= self._next_frame_t:
+        # the tick's frame slot on the episode's 1/fps grid, to the nearest slot: scheduling jitter (anything under
+        # half a frame period) neither skips nor repeats a frame; ticks faster than the fps share a slot
+        slot = int(math.floor((t - self._episode_start_t) * self.contract.fps + 0.5))
+        if slot > self._last_slot:
             # a loop that fell behind skipped frame slots: repeat the newest frame into them, so the stored
             # timeline (frame_index / fps) stays real time; counted as late_frames and reported
-            behind = int(math.floor((t - self._next_frame_t) / period + 1e-9))
-            self.late_frames += max(behind, 0)
-            for _ in range(max(behind, 0) + 1):
+            behind = slot - self._last_slot - 1
+            self.late_frames += behind
+            for _ in range(behind + 1):
                 self._add_frame(obs, t)
-            self._next_frame_t += period * (max(behind, 0) + 1)
+            self._last_slot = slot
         self._prev = (obs, images)
         if self.config.end_on_success and self._success_t is None and self.success_fn(obs):
             self._success_t = t
-        elapsed = t - self._episode_start_t
+        elapsed = self._last_slot / self.contract.fps  # on the frame grid: an episode of T s holds T x fps frames
         done_success = self._success_t is not None and t - self._success_t >= self.config.success_hold_s - 1e-9
         if Event.SAVE in events or done_success:
             self._save(t, "success" if done_success else "key")
@@ -458,7 +460,7 @@ class LeRobotRecorder(Recorder):
             )
         self._enter(Phase.RECORDING, t)
         self._episode_start_t = t
-        self._next_frame_t = t + 1.0 / self.contract.fps  # the first frame pairs this tick with the next
+        self._last_slot = 0  # this tick is slot 0; the first frame pairs it with the next tick's (slot 1)
         self._frames = 0
         self._success_t = None
         self._prev = None

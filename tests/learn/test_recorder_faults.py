@@ -29,13 +29,16 @@ def _recorder(hand_model, root, rate_hz=30.0, **cfg):
     return rec, ctx
 
 
-def _feed(rec, ctx, hand_model, ticks, k0=0):
-    """Ticks of a fake sink: state q_k, action a_k = the command sent at tick k, one image per tick."""
+def _feed(rec, ctx, hand_model, ticks, k0=0, jitter=None, skip=()):
+    """Ticks of a fake sink: state q_k, action a_k = the command sent at tick k, one image per tick (its pixels
+    hold k).  ``jitter(k)``: seconds tick k comes late (a real-time scheduler); ``skip``: ticks that never come."""
     lo, hi = hand_model.lower, hand_model.upper
     for k in range(k0, k0 + ticks):
         if rec.finished():
             return k
-        t = k / ctx.rate_hz
+        if k in skip:
+            continue
+        t = k / ctx.rate_hz + (jitter(k) if jitter else 0.0)
         ctx.clock.set(t)
         q = lo + (hi - lo) * (0.5 + 0.4 * np.sin(0.3 * k))
         a = lo + (hi - lo) * (0.5 + 0.4 * np.sin(0.3 * k + 0.1))
@@ -72,6 +75,39 @@ def test_frames_are_sampled_at_the_dataset_fps_from_a_faster_pipeline(hand_model
     assert rec.frames_saved == 15 and rec.late_frames == 0
     with pytest.raises(ConfigError, match="not a whole multiple of the dataset fps 30"):
         _recorder(hand_model, tmp_path / "ds2", rate_hz=100.0)[0].start()
+
+
+def _stored_ticks(rec):
+    """Capture the tick index of every stored frame (from its image)."""
+    ticks = []
+    orig = rec._ds.add_frame
+    rec._ds.add_frame = lambda f: (ticks.append(int(np.asarray(f["observation.images.top"])[0, 0, 0])), orig(f))[1]
+    return ticks
+
+
+def test_scheduling_jitter_neither_repeats_nor_drops_frames(hand_model, tmp_path):
+    """A real-time loop ticks a little late, by a different amount each tick: every tick is still one frame."""
+    rng = np.random.default_rng(0)
+    lateness = rng.uniform(0.0, 0.012, size=400)  # up to 12 ms late at 30 Hz (a period is 33 ms)
+    rec, ctx = _recorder(hand_model, tmp_path / "ds", num_episodes=1, episode_time_s=3.0)
+    rec.start()
+    ticks = _stored_ticks(rec)
+    _feed(rec, ctx, hand_model, 400, jitter=lambda k: float(lateness[k]))
+    rec.stop()
+    assert rec.late_frames == 0
+    assert rec.frames_saved == 90 and len(ticks) == 90
+    assert np.all(np.diff(ticks) == 1)  # consecutive ticks: none stored twice, none skipped
+
+
+def test_a_late_tick_fills_its_slot_and_is_counted(hand_model, tmp_path):
+    rec, ctx = _recorder(hand_model, tmp_path / "ds", num_episodes=1, episode_time_s=1.0)
+    rec.start()
+    ticks = _stored_ticks(rec)
+    _feed(rec, ctx, hand_model, 100, skip={20, 21})  # the loop stalled for two frame periods
+    rec.stop()
+    assert rec.late_frames == 2 and rec.frames_saved == 30  # the stored timeline stays real time
+    steps = list(np.diff(ticks))  # tick 19's frame fills the two empty slots, then tick 22's follows
+    assert steps.count(0) == 2 and steps.count(3) == 1 and steps.count(1) == len(steps) - 3
 
 
 def test_keys_save_discard_and_stop(hand_model, tmp_path):
