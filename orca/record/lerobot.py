@@ -414,6 +414,7 @@ class LeRobotRecorder(Recorder):
         # the tick's frame slot on the episode's 1/fps grid, to the nearest slot: scheduling jitter (anything under
         # half a frame period) neither skips nor repeats a frame; ticks faster than the fps share a slot
         slot = int(math.floor((t - self._episode_start_t) * self.contract.fps + 0.5))
+        slot = min(slot, int(round(self.config.episode_time_s * self.contract.fps)))  # a late last tick: no extra
         if slot > self._last_slot:
             # a loop that fell behind skipped frame slots: repeat the newest frame into them, so the stored
             # timeline (frame_index / fps) stays real time; counted as late_frames and reported

@@ -109,6 +109,12 @@ def test_a_late_tick_fills_its_slot_and_is_counted(hand_model, tmp_path):
     steps = list(np.diff(ticks))  # tick 19's frame fills the two empty slots, then tick 22's follows
     assert steps.count(0) == 2 and steps.count(3) == 1 and steps.count(1) == len(steps) - 3
 
+    rec, ctx = _recorder(hand_model, tmp_path / "ds2", num_episodes=1, episode_time_s=1.0)
+    rec.start()
+    _feed(rec, ctx, hand_model, 100, skip={32, 33})  # late at the very end: the episode still holds 1 s
+    rec.stop()
+    assert rec.frames_saved == 30
+
 
 def test_keys_save_discard_and_stop(hand_model, tmp_path):
     from orca.record.episodes import Event
