@@ -192,25 +192,27 @@ class TrainResult:
     losses: list[tuple[int, float]] = field(default_factory=list)  # (step, training loss) at each log line
 
 
-class LossLog(logging.Handler):
+class LossLog(logging.Filter):
     """Collects (step, loss) from lerobot's training log lines (``step:200 smpl:1K ... loss:1.234 ...``).
 
-    lerobot prints big step numbers rounded (``step:2K``), so a step that is not a plain integer is counted on
-    from the previous one by ``log_freq``."""
+    A filter on the root logger, not a handler: lerobot's ``init_logging`` clears the root logger's handlers at the
+    start of training but keeps its filters.  lerobot prints big step numbers rounded (``step:2K``), so a step
+    that is not a plain integer is counted on from the previous one by ``log_freq``."""
 
     _STEP = re.compile(r"\bstep:(\S+)")
     _LOSS = re.compile(r"\bloss:([-+0-9.eE]+|nan|inf)")
 
     def __init__(self, log_freq: int) -> None:
-        super().__init__(logging.INFO)
+        super().__init__()
         self.log_freq = int(log_freq)
         self.points: list[tuple[int, float]] = []
 
-    def emit(self, record: logging.LogRecord) -> None:
+    def filter(self, record: logging.LogRecord) -> bool:
         try:
             self.feed(record.getMessage())
         except Exception:  # noqa: BLE001 - a log line we cannot read is not a training failure
             pass
+        return True  # observe only: every record goes on to lerobot's handlers
 
     def feed(self, line: str) -> None:
         step, loss = self._STEP.search(line), self._LOSS.search(line)
@@ -271,7 +273,7 @@ def train(settings: TrainSettings, *, echo: Any = print) -> TrainResult:
     started = time.perf_counter()
     losses = LossLog(settings.log_freq)
     root_log = logging.getLogger()
-    root_log.addHandler(losses)
+    root_log.addFilter(losses)
     with _argv(args):
         try:
             lerobot_train.train()
@@ -284,7 +286,7 @@ def train(settings: TrainSettings, *, echo: Any = print) -> TrainResult:
         except FileNotFoundError as e:
             raise OrcaError(f"training could not find {e.filename or e}: check dataset.root / policy.path") from None
         finally:
-            root_log.removeHandler(losses)
+            root_log.removeFilter(losses)
     seconds = time.perf_counter() - started
     ckpt = settings.output_dir / "checkpoints" / "last" / "pretrained_model"
     if not (ckpt / "config.json").is_file():
