@@ -15,5 +15,6 @@ class OrcaHumanHandConfig(TeleoperatorConfig):
     source: str = "synthetic"
     #: ``source.*`` overrides, as on orca's command line, e.g. ["device=1"] or ["path=hand.mp4"]
     source_overrides: list[str] = field(default_factory=list)
-    #: the robot hand retargeted onto (must match --robot.side)
+    #: the robot hand retargeted onto (match --robot.hand and --robot.side)
+    hand: str = "dynamixel"
     side: Literal["right", "left"] = "right"

@@ -71,8 +71,9 @@ class OrcaHumanHand(Teleoperator):
 
         overrides = [o if o.startswith("source.") else f"source.{o}" for o in self.config.source_overrides]
         self._source = make_source(self.config.source, overrides)
-        self._retargeter = Retargeter.from_config(hand=self.config.side)
-        self._action = load_hand_model("dynamixel", side=self.config.side).neutral.copy()
+        model = load_hand_model(self.config.hand, side=self.config.side)
+        self._retargeter = Retargeter.from_config(hand=model)
+        self._action = model.neutral.copy()
         self._source.start()
         self._stop.clear()
         self._thread = threading.Thread(target=self._pump, name=f"orca-{self.config.source}", daemon=True)
