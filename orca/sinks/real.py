@@ -68,9 +68,14 @@ class RealSink(HandSink):
     def start(self) -> None:
         from orca.hardware.safety import CommandWatchdog
 
-        hand = self.make_hand()
-        self.hand = hand
-        hand.connect()
+        self.cameras = self._open_cameras()  # first: a missing camera is an error before the hand stiffens
+        try:
+            hand = self.make_hand()
+            self.hand = hand
+            hand.connect()
+        except BaseException:
+            self._close_cameras()
+            raise
         try:
             hand._require_map()  # type: ignore[attr-defined] - refuse to stiffen an uncalibrated hand
             if self.config.max_current_ma is not None:
@@ -80,11 +85,11 @@ class RealSink(HandSink):
                 hand.set_neutral_position()
         except BaseException:
             hand.disconnect()
+            self._close_cameras()
             raise
         self.last_command = None
         self.commands = 0
         self.watchdog = CommandWatchdog(self.config.watchdog_s)
-        self.cameras = self._open_cameras()
 
     def _open_cameras(self) -> list[Any]:
         from orca.hardware.cameras import CameraStream
@@ -100,10 +105,13 @@ class RealSink(HandSink):
         except BaseException:
             for cam in streams:
                 cam.stop()
-            self.safe_stop()
-            self.hand.disconnect()
             raise
         return streams
+
+    def _close_cameras(self) -> None:
+        for cam in getattr(self, "cameras", []):
+            cam.stop()
+        self.cameras = []
 
     def step(self, inputs: Inputs, t: float) -> Mapping[str, Any] | None:
         from orca.core.types import Observation
@@ -132,8 +140,7 @@ class RealSink(HandSink):
             hand.disable_torque()
 
     def stop(self) -> None:
-        for cam in getattr(self, "cameras", []):
-            cam.stop()
+        self._close_cameras()
         super().stop()
 
     def stats(self) -> dict[str, float]:

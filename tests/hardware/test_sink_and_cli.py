@@ -257,3 +257,17 @@ def test_orca_record_on_the_real_hand_needs_its_cameras_named():
         recording_overrides(["task=cube", "sink=real", "sink.cameras={wrist:0}"])
     out, _ = recording_overrides(["task=cube", "sink=real", "sink.cameras={top:0,wrist:2}", "source=poses"])
     assert "sink.camera_width=224" in out and not any(o.startswith("source=expert") for o in out)
+
+
+def test_real_sink_with_a_missing_camera_never_stiffens_the_hand(calibrated, tmp_path):
+    from orca.core.hand_model import load_hand_model
+    from orca.errors import OrcaError
+    from orca.pipeline.component import RunContext
+    from orca.sinks.real import RealSink, RealSinkConfig
+
+    emu, path = calibrated("dynamixel")
+    cfg = RealSinkConfig(port=emu.port, calibration_path=path, cameras={"top": str(tmp_path / "no-camera")})
+    sink = RealSink(cfg, RunContext(hand=load_hand_model("dynamixel")))
+    with pytest.raises(OrcaError, match=r"no such device; set sink\.cameras\.top="):
+        sink.start()
+    assert not any(m.torque for m in emu.motors)
