@@ -150,7 +150,7 @@ def test_old_firmware_falls_back_to_the_direct_block(emulator_factory, tmp_path)
 
 
 def test_overheating_holds_with_torque_off_then_resumes_when_cool(calibrated):
-    emu, path = calibrated("dynamixel", physics={"cool_tau_s": 0.4})
+    emu, path = calibrated("dynamixel")  # the default 120 s cooling: the motor stays hot until it is cooled below
     hand = connected(emu, path)
     events = []
     hand.on_event = events.append
@@ -162,6 +162,10 @@ def test_overheating_holds_with_torque_off_then_resumes_when_cool(calibrated):
     goal = emu.motor(3).get("Goal_Position")
     hand.set_joint_positions(hand.model.upper)
     assert emu.motor(3).get("Goal_Position") == goal and hand.commands_held == 1  # commands do not get through
+    emu.set_temperature(9, 65.0)  # cooler, but not yet 10 °C below the limit: still held
+    hand.get_joint_position()
+    assert hand.thermal.latched
+    emu.set_temperature(9, 45.0)
     deadline = time.monotonic() + 10
     while hand.thermal.latched and time.monotonic() < deadline:
         time.sleep(0.1)
