@@ -107,10 +107,6 @@ def test_task_scene_and_task_metrics():
 def test_synthetic_wrist_retargeter_and_ik_drive_the_whole_panda():
     """The issue's pipeline: a synthetic hand with a moving wrist → keyvector retargeter (fingers) + wrist IK
     (arm) → the Panda platform in simulation."""
-    from orca.pipeline import registry
-
-    if "keyvector" not in registry.scan("retargeter"):
-        pytest.skip("the keyvector retargeter is not in this tree")
     pipe, report = _run(["source=synthetic", "retargeter=keyvector", "sink=arm", "platform=panda"], 250)
     sink = pipe.nodes["sink"]
     robot = sink.teleop.robot
