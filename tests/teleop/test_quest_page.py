@@ -53,6 +53,7 @@ NO_FILL_POSES = "delete window.XRFrame.prototype.fillPoses;"  # browsers without
 
 
 async def _stream(chromium, profile, quest, iwer_js, batch: bool):
+    """(page errors, the first five frames, frames the page sent, host wall time bracketing the stream)."""
     async with Browser(chromium, profile) as b:
         setup = iwer_js.read_text() + IWER_SETUP + ("" if batch else NO_FILL_POSES)
         await b.call("Page.addScriptToEvaluateOnNewDocument", source=setup)
@@ -60,21 +61,30 @@ async def _stream(chromium, profile, quest, iwer_js, batch: bool):
         await asyncio.to_thread(wait_for, lambda: quest.stats().get("hellos", 0) >= 1, 10)
         assert await b.eval("window.orcaState.xrMode") in ("immersive-ar", "immersive-vr")
         assert await b.eval("typeof XRFrame.prototype.fillPoses === 'function'") is batch
+        while quest.read() is not None:  # the previous session's last frame still waits in the latest-value slot
+            pass
+        started = time.time()
         await b.eval("document.getElementById('start').click()", user_gesture=True)
         frames = await asyncio.to_thread(read_until, quest, 5, 20)
+        # stamped here, not after the browser's teardown (which takes seconds on a loaded CI machine)
+        received = time.time()
         sent = await b.eval("window.orcaState.sent")
-        return b.errors, frames, sent
+        return b.errors, frames, sent, (started, received)
 
 
 def test_emulated_quest_streams_hands_to_the_host(quest, chromium, iwer_js, tmp_path):
     """Both ways the page reads joints (the batch fillPoses and per-joint getJointPose) give the same hand."""
     results = {}
     for batch in (True, False):
-        errors, frames, sent = asyncio.run(_stream(chromium, tmp_path / f"profile{batch}", quest, iwer_js, batch))
+        errors, frames, sent, (started, received) = asyncio.run(
+            _stream(chromium, tmp_path / f"profile{batch}", quest, iwer_js, batch)
+        )
         assert errors == []
         assert len(frames) == 5 and sent >= 5
         for f in frames:
-            check_hand_frame(f, source="quest", wrist_pose=True, now_wall=time.time())
+            check_hand_frame(f, source="quest", wrist_pose=True, now_wall=received)
+            # the page's Date.now() mapped onto this host's clock: inside the window the stream ran in
+            assert started - 0.5 < f.source_time < received + 0.5, (started, f.source_time, received)
         results[batch] = frames[-1]
     np.testing.assert_allclose(results[True].landmarks, results[False].landmarks, atol=1e-4)
     s = quest.stats()
