@@ -12,6 +12,8 @@ LeRobot's defaults, 9 of 10 evaluation rollouts succeed.  Here the demonstration
 an accelerator run).  ``--size cpu`` is the version sized for a 2-core CPU: 96x96 cameras, ``policy=act_cpu``
 (a smaller transformer, the same ResNet18 backbone), 2000 steps.  Every stage resumes: re-running skips what is
 done (the dataset appends missing episodes, a finished checkpoint is reused), so an interrupted run continues.
+``--steps N`` beyond the last checkpoint's step continues that training run to step N (lerobot's resume) and
+evaluates the new checkpoint beside the earlier ones' evaluations (``results.json`` keeps one per step).
 
     PYTHONPATH=. python experiments/cube_act.py --size cpu --out outputs/experiments/cube_act_cpu
 """
@@ -89,46 +91,52 @@ def main() -> None:
             out / "results.json").is_file() else {}  # fmt: skip
     results["dataset"] = _dataset_summary(root)
 
-    # 2. training (lerobot-train)
-    from orca.learn.train import TrainSettings, train
+    # 2. training (lerobot-train): a new run, or the earlier run continued to more steps
+    from orca.learn.train import TrainSettings, checkpoint_step, train
 
     run = out / "train"
     ckpt = run / "checkpoints" / "last" / "pretrained_model"
     policy = _policy_config(size["policy"], size["policy_overrides"])
-    if not (ckpt / "config.json").is_file():
+    prev = json.loads((out / "results.json").read_text()) if (out / "results.json").is_file() else {}
+    legs = list(prev.get("train", {}).get("legs") or ([prev["train"]] if prev.get("train") else []))
+    at = checkpoint_step(run) if (ckpt / "config.json").is_file() else 0
+    if at < size["steps"]:
         settings = TrainSettings(
             dataset_root=root, policy=policy, steps=size["steps"], batch_size=size["batch_size"], device=args.device,
             num_workers=args.num_workers, output_dir=run, save_freq=max(1, size["steps"] // 3),
-            log_freq=max(1, size["steps"] // 30), seed=1000,
+            log_freq=max(1, size["steps"] // 30), seed=1000, resume=at > 0,
         )  # fmt: skip
-        say(f"training {size['policy']} for {size['steps']} steps")
+        say(f"training {size['policy']} for {size['steps']} steps" + (f" (continuing from step {at})" if at else ""))
         res = train(settings, echo=say)
-        results["train"] = {"steps": res.steps, "wall_s": res.seconds, "command": res.command,
-                            "s_per_step": res.seconds / res.steps}  # fmt: skip
-        _save(out, results)
+        legs.append({"from_step": at, "steps": res.steps, "wall_s": res.seconds, "command": res.command,
+                     "s_per_step": res.seconds / (res.steps - at)})  # fmt: skip
     else:
-        say(f"reusing checkpoint {ckpt}")
-        prev = json.loads((out / "results.json").read_text()) if (out / "results.json").is_file() else {}
-        results["train"] = prev.get("train", {})
-    results["train"]["final_loss"] = _final_loss(run)
+        say(f"reusing checkpoint {ckpt} (step {at})")
+    step = checkpoint_step(run)
+    results["train"] = {"steps": step, "wall_s": sum(leg["wall_s"] for leg in legs), "legs": legs,
+                        "final_loss": _final_loss(run)}  # fmt: skip
+    _save(out, results)
 
-    # 3. closed-loop evaluation (reused when this checkpoint was already evaluated)
+    # 3. closed-loop evaluation of this checkpoint (reused when it was already evaluated; earlier steps' kept)
     from orca.learn.evaluate import EvalSettings, run_eval
 
-    prev = json.loads((out / "results.json").read_text()) if (out / "results.json").is_file() else {}
-    done = prev.get("eval") or {}
+    evals = dict(prev.get("evals") or {})
+    if prev.get("eval") and not evals:  # a results.json from before evaluations were kept per step
+        evals[str(prev["eval"].get("checkpoint_step", legs[0]["steps"] if legs else step))] = prev["eval"]
+    done = evals.get(str(step)) or {}
     if done.get("episodes") == args.rollouts and Path(done.get("report", "")).is_file():
         say(f"reusing the evaluation in {done['report']}")
-        results["eval"] = done
     else:
-        say(f"evaluating {args.rollouts} rollouts")
+        say(f"evaluating {args.rollouts} rollouts of the step-{step} checkpoint")
         started = time.perf_counter()
+        eval_out = out / "eval" if not evals else out / f"eval_step{step:06d}"
         report, eval_dir = run_eval([
             "task=cube", f"policy.path={ckpt}", f"eval.episodes={args.rollouts}", f"eval.episode_s={args.episode_s}",
-            f"eval.output_dir={out / 'eval'}", f"policy.device={args.device}",
+            f"eval.output_dir={eval_out}", f"policy.device={args.device}",
         ], echo=say)  # fmt: skip
         lo, hi = report.interval
-        results["eval"] = {
+        done = {
+            "checkpoint_step": step,
             "successes": report.successes, "episodes": report.n, "success_rate": report.rate, "wilson95": [lo, hi],
             "mean_final_alignment": sum(e.final.get("alignment", 0.0) for e in report.episodes) / report.n,
             "best_alignment_per_episode": [max(e.curve) if e.curve else None for e in report.episodes],
@@ -136,7 +144,9 @@ def main() -> None:
             "wall_s": time.perf_counter() - started, "report": str(eval_dir / "report.json"),
             "seeds": [e.seed for e in report.episodes],
         }  # fmt: skip
-        _save(out, results)
+    evals[str(step)] = done
+    results["eval"], results["evals"] = done, dict(sorted(evals.items(), key=lambda kv: int(kv[0])))
+    _save(out, results)
 
     # 4. the floor: a policy that holds the hand still, on the same held-out seeds
     base = hold_baseline(args.rollouts, args.episode_s, seed=EvalSettings().seed)

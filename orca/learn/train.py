@@ -73,6 +73,12 @@ class TrainSettings:
         return out
 
     # --- derived -------------------------------------------------------------------------------------------
+    def resume_step(self) -> int:
+        """The step a resumed run continues from (its last checkpoint's); 0 for a fresh run."""
+        if not (self.resume and self.output_dir is not None):
+            return 0
+        return checkpoint_step(self.output_dir)
+
     @property
     def policy_type(self) -> str:
         t = self.policy.get("type")
@@ -89,7 +95,9 @@ class TrainSettings:
 
     def check(self) -> None:
         """Fail early, with the fix, on the mistakes lerobot reports late or obscurely."""
-        if self.dataset_root is not None:
+        if self.resume:  # the dataset, policy and output folder come from the run being continued
+            self._check_resume()
+        elif self.dataset_root is not None:
             info = self.dataset_root / "meta" / "info.json"
             if not info.is_file():
                 raise ConfigError(
@@ -111,20 +119,35 @@ class TrainSettings:
         if self.push_to_hub and not self.policy_repo_id:
             raise ConfigError("push_to_hub=true needs policy_repo_id=<hf user>/<model name>")
 
+    def _check_resume(self) -> None:
+        if self.output_dir is None:
+            raise ConfigError("resume=true needs output_dir=<the folder of the run to continue>")
+        done = checkpoint_step(self.output_dir)
+        if not done:
+            raise ConfigError(
+                f"resume=true: {self.output_dir} holds no checkpoint to continue from (checkpoints/last): set "
+                "output_dir to an earlier run's folder, or drop resume=true to start a new run"
+            )
+        if self.steps <= done:
+            raise ConfigError(
+                f"steps={self.steps}: the run in {self.output_dir} is already at step {done}; raise steps to "
+                "train it further"
+            )
+
     def lerobot_args(self, device: str | None = None) -> list[str]:
         """The ``lerobot-train`` arguments of this run."""
         from orca.learn.policy import resolve_device
 
-        args = [f"--dataset.repo_id={self.repo_id()}"]
-        if self.dataset_root is not None:
-            args.append(f"--dataset.root={self.dataset_root}")
-        args.append("--dataset.video_backend=pyav")
-        if self.episodes:
-            args.append(f"--dataset.episodes=[{','.join(str(int(e)) for e in self.episodes)}]")
         if self.resume and self.output_dir is not None:
             last = self.output_dir / "checkpoints" / "last" / "pretrained_model" / "train_config.json"
             args = [f"--config_path={last}", "--resume=true"]
         else:
+            args = [f"--dataset.repo_id={self.repo_id()}"]
+            if self.dataset_root is not None:
+                args.append(f"--dataset.root={self.dataset_root}")
+            args.append("--dataset.video_backend=pyav")
+            if self.episodes:
+                args.append(f"--dataset.episodes=[{','.join(str(int(e)) for e in self.episodes)}]")
             base = self.policy.get("path")
             # a pretrained base (pi0, smolvla) is loaded by lerobot from --policy.path; others start from a type
             args.append(f"--policy.path={base}" if base else f"--policy.type={self.policy_type}")
@@ -145,7 +168,9 @@ class TrainSettings:
             f"--log_freq={self.log_freq}",
             f"--wandb.enable={_arg(self.wandb)}",
         ]
-        if self.output_dir is not None and not self.resume:
+        if self.output_dir is not None:
+            # on resume too: the checkpoint's config names the folder the run was first written to, so a run that
+            # was moved or copied (from a cluster, say) would otherwise go on writing into the old place
             args.append(f"--output_dir={self.output_dir}")
         if self.job_name:
             args.append(f"--job_name={self.job_name}")
@@ -197,14 +222,16 @@ class LossLog(logging.Filter):
 
     A filter on the root logger, not a handler: lerobot's ``init_logging`` clears the root logger's handlers at the
     start of training but keeps its filters.  lerobot prints big step numbers rounded (``step:2K``), so a step
-    that is not a plain integer is counted on from the previous one by ``log_freq``."""
+    that is not a plain integer is counted on from the previous one by ``log_freq`` (from ``start``, the step a
+    resumed run continues from)."""
 
     _STEP = re.compile(r"\bstep:(\S+)")
     _LOSS = re.compile(r"\bloss:([-+0-9.eE]+|nan|inf)")
 
-    def __init__(self, log_freq: int) -> None:
+    def __init__(self, log_freq: int, start: int = 0) -> None:
         super().__init__()
         self.log_freq = int(log_freq)
+        self.start = int(start)
         self.points: list[tuple[int, float]] = []
 
     def filter(self, record: logging.LogRecord) -> bool:
@@ -222,15 +249,25 @@ class LossLog(logging.Filter):
         if token.isdigit():
             n = int(token)
         else:
-            n = (self.points[-1][0] if self.points else 0) + self.log_freq
+            n = (self.points[-1][0] if self.points else self.start) + self.log_freq
         self.points.append((n, float(loss.group(1))))
 
-    def write(self, out_dir: Path) -> Path | None:
-        """``loss.csv`` and a ``loss.png`` picture of the curve in ``out_dir``; the picture's path."""
+    def write(self, out_dir: Path, *, keep_earlier: bool = False) -> Path | None:
+        """``loss.csv`` and a ``loss.png`` picture of the curve in ``out_dir``; the picture's path.
+
+        ``keep_earlier`` (a resumed run) keeps the points an earlier run wrote before this run's first step, so
+        the file and the picture show the whole run, not only its last leg."""
         if not self.points:
             return None
         out_dir.mkdir(parents=True, exist_ok=True)
-        (out_dir / "loss.csv").write_text("step,loss\n" + "".join(f"{n},{v:.6g}\n" for n, v in self.points))
+        csv = out_dir / "loss.csv"
+        if keep_earlier and csv.is_file():
+            first = self.points[0][0]
+            earlier = [(int(a), float(b)) for a, b in (r.split(",") for r in csv.read_text().splitlines()[1:] if r)]
+            self.points = [p for p in earlier if p[0] < first] + self.points
+        tmp = csv.with_suffix(".csv.tmp")
+        tmp.write_text("step,loss\n" + "".join(f"{n},{v:.6g}\n" for n, v in self.points))
+        tmp.replace(csv)  # a crash while writing never loses the earlier run's curve
         import matplotlib
 
         matplotlib.use("Agg")
@@ -249,6 +286,15 @@ class LossLog(logging.Filter):
         fig.savefig(path)
         plt.close(fig)
         return path
+
+
+def checkpoint_step(output_dir: Path) -> int:
+    """The training step of a run's last checkpoint (lerobot's ``training_step.json``); 0 when it has none."""
+    f = Path(output_dir) / "checkpoints" / "last" / "training_state" / "training_step.json"
+    try:
+        return int(json.loads(f.read_text())["step"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return 0
 
 
 def train(settings: TrainSettings, *, echo: Any = print) -> TrainResult:
@@ -271,7 +317,7 @@ def train(settings: TrainSettings, *, echo: Any = print) -> TrainResult:
 
     register_third_party_plugins()
     started = time.perf_counter()
-    losses = LossLog(settings.log_freq)
+    losses = LossLog(settings.log_freq, start=settings.resume_step())
     root_log = logging.getLogger()
     root_log.addFilter(losses)
     with _argv(args):
@@ -291,7 +337,7 @@ def train(settings: TrainSettings, *, echo: Any = print) -> TrainResult:
     ckpt = settings.output_dir / "checkpoints" / "last" / "pretrained_model"
     if not (ckpt / "config.json").is_file():
         raise OrcaError(f"training ended without a checkpoint in {ckpt.parent}: see lerobot's log above")
-    picture = losses.write(settings.output_dir)
+    picture = losses.write(settings.output_dir, keep_earlier=settings.resume)
     if picture is not None:
         echo(f"loss curve: {picture}")
     echo(f"checkpoint: {ckpt}  (evaluate: orca eval task=cube policy.path={ckpt})")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -35,6 +36,45 @@ def test_loss_log_reads_lerobots_lines_and_rounded_steps():
     log.feed("step:1K smpl:8K ep:40 epch:5.62 loss:0.731 grdn:9.0 lr:1.0e-05 l1_loss:0.2")
     log.feed("step:2K smpl:16K ep:80 epch:11.2 loss:0.402 l1_loss:0.1")  # not a plain integer: counted on
     assert log.points == [(500, 1.25), (1000, 0.731), (1500, 0.402)]
+    resumed = LossLog(log_freq=500, start=2000)  # a run resumed at step 2000 counts on from there
+    resumed.feed("step:2K smpl:20K ep:100 epch:14 loss:0.390")
+    assert resumed.points == [(2500, 0.39)]
+
+
+def test_resume_continues_a_moved_run_and_keeps_its_loss_curve(trained, tmp_path):
+    """resume=true on a copy of a run: training goes on from its last step, in the copy, with the whole curve."""
+    import shutil
+
+    from orca.learn.train import checkpoint_step
+
+    src = trained.parents[2]
+    run = tmp_path / "moved"
+    shutil.copytree(src, run, symlinks=True)  # checkpoints/last is a link, as lerobot wrote it
+    before = (src / "loss.csv").read_text()
+    proc = run_orca("train", f"output_dir={run}", "resume=true", "steps=3", "batch_size=2", "num_workers=0",
+                    "save_freq=3", "log_freq=1", timeout=400)  # fmt: skip
+    assert Path(proc.stdout.strip().splitlines()[-1]) == run / "checkpoints" / "last" / "pretrained_model"
+    assert checkpoint_step(run) == 3 and checkpoint_step(src) == 2  # the original run is untouched
+    assert (run / "checkpoints" / "000003" / "pretrained_model" / "model.safetensors").is_file()
+    rows = (run / "loss.csv").read_text().splitlines()
+    assert [r.split(",")[0] for r in rows[1:]] == ["1", "2", "3"]  # steps 1-2 from the first leg, 3 from this one
+    assert rows[1:3] == before.splitlines()[1:3]
+    assert (src / "loss.csv").read_text() == before
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [(["steps=2"], "already at step 2; raise steps"), (["steps=5", "output_dir=EMPTY"], "holds no checkpoint")],
+)
+def test_resume_mistakes_are_one_line(trained, tmp_path, args, message):
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    args = [a.replace("EMPTY", str(empty)) for a in args]
+    if not any(a.startswith("output_dir=") for a in args):
+        args.append(f"output_dir={trained.parents[2]}")
+    proc = run_orca("train", "resume=true", *args, check=False, timeout=120)
+    assert proc.returncode != 0
+    assert message in proc.stderr and "Traceback" not in proc.stderr
 
 
 def test_eval_reports_success_rate_with_interval_and_videos(trained, tmp_path):
