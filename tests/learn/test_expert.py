@@ -9,7 +9,7 @@ SEEDS = range(5)
 
 
 @pytest.mark.slow
-@pytest.mark.timeout(900)  # CPU-bound planning (~2-3 min on 2 idle cores): the suite's 300 s catches hangs, not load
+@pytest.mark.timeout(900)  # CPU-bound planning slows with machine load; the suite-wide 300 s is there to catch hangs
 def test_expert_succeeds_in_at_least_80_percent_of_seeded_resets():
     """Planner defaults, the env's reset distribution (cradle pose + noise, jitter, random yaw, red face down),
     30 Hz targets as in a recording, 10 s per episode.  The experiment measures more resets
