@@ -74,6 +74,17 @@ def rollout_strip(report: Path, out: Path, frames: int = 5) -> Path:
     return out
 
 
+def _latest_report(exp: Path) -> Path | None:
+    """The evaluation of the experiment's newest checkpoint (``results.json``), else ``eval/report.json``."""
+    results = exp / "results.json"
+    if results.is_file():
+        report = Path(json.loads(results.read_text()).get("eval", {}).get("report", ""))
+        if report.is_file():
+            return report
+    report = exp / "eval" / "report.json"
+    return report if report.is_file() else None
+
+
 def main() -> None:
     exp = Path(sys.argv[1])
     img = Path(sys.argv[2]) if len(sys.argv) > 2 else REPO / "docs" / "img"
@@ -83,10 +94,10 @@ def main() -> None:
     if loss.is_file():
         (img / "learn_loss.png").write_bytes(loss.read_bytes())
         print(img / "learn_loss.png")
-    report = exp / "eval" / "report.json"
-    if report.is_file():
+    report = _latest_report(exp)
+    if report is not None:
         print(rollout_strip(report, img / "learn_rollout.png"))
-        plot = exp / "eval" / "alignment.png"
+        plot = report.parent / "alignment.png"
         if plot.is_file():
             (img / "learn_eval_alignment.png").write_bytes(plot.read_bytes())
             print(img / "learn_eval_alignment.png")
