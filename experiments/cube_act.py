@@ -151,7 +151,9 @@ def main() -> None:
     # 4. the floor: a policy that holds the hand still, on the same held-out seeds
     base = hold_baseline(args.rollouts, args.episode_s, seed=EvalSettings().seed)
     results["hold_baseline"] = {"successes": base.successes, "episodes": base.n, "success_rate": base.rate,
-                                "wilson95": list(base.interval), "seeds": [e.seed for e in base.episodes]}  # fmt: skip
+                                "wilson95": list(base.interval), "seeds": [e.seed for e in base.episodes],
+                                "best_alignment_per_episode": [max(e.curve) if e.curve else None
+                                                               for e in base.episodes]}  # fmt: skip
     _save(out, results)
     print(json.dumps(results, indent=2))
     ev = results["eval"]

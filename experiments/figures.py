@@ -74,6 +74,45 @@ def rollout_strip(report: Path, out: Path, frames: int = 5) -> Path:
     return out
 
 
+def checkpoints_figure(results: dict, out: Path) -> Path | None:
+    """How far each rollout turned the cube (best alignment of the red face with up), per training checkpoint, beside
+    the hold-still floor; successes counted above the points.  None when there is no evaluation to show."""
+    evals = results.get("evals") or ({} if not results.get("eval") else {str(results["train"]["steps"]): results["eval"]})
+    if not evals:
+        return None
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    columns = [(f"ACT\n{int(k):,} steps", v) for k, v in sorted(evals.items(), key=lambda kv: int(kv[0]))]
+    if results.get("hold_baseline", {}).get("best_alignment_per_episode"):
+        columns.insert(0, ("hold still", results["hold_baseline"]))
+    fig, ax = plt.subplots(figsize=(max(4.8, 1.6 + 1.5 * len(columns)), 3.6), dpi=110)
+    rng = np.random.default_rng(0)
+    for x, (label, ev) in enumerate(columns):
+        best = np.array([b for b in ev["best_alignment_per_episode"] if b is not None], float)
+        color = "tab:gray" if label == "hold still" else "tab:blue"
+        ax.scatter(x + rng.uniform(-0.12, 0.12, len(best)), best, s=22, color=color)
+        ax.text(x, 1.1, f"{ev['successes']}/{ev['episodes']} succeed", ha="center", fontsize=8)
+    from omegaconf import OmegaConf
+
+    angle = float(OmegaConf.load(REPO / "conf" / "task" / "cube.yaml").success_angle_deg)
+    ax.axhline(np.cos(np.radians(angle)), color="tab:green", lw=1, ls="--")
+    ax.text(len(columns) - 0.5, np.cos(np.radians(angle)) - 0.09, f"success: within {angle:g}° of up", fontsize=7,
+            ha="right", color="tab:green")  # fmt: skip
+    ax.set_xticks(range(len(columns)), [c[0] for c in columns], fontsize=8)
+    ax.set_xlim(-0.5, len(columns) - 0.5)
+    ax.set_ylim(-1.05, 1.22)
+    ax.set_ylabel("best alignment of the red face with up")
+    ax.set_title("held-out rollouts, one point each", fontsize=9)
+    ax.grid(alpha=0.3, axis="y")
+    fig.tight_layout()
+    fig.savefig(out)
+    plt.close(fig)
+    return out
+
+
 def _latest_report(exp: Path) -> Path | None:
     """The evaluation of the experiment's newest checkpoint (``results.json``), else ``eval/report.json``."""
     results = exp / "results.json"
@@ -94,6 +133,10 @@ def main() -> None:
     if loss.is_file():
         (img / "learn_loss.png").write_bytes(loss.read_bytes())
         print(img / "learn_loss.png")
+    if (exp / "results.json").is_file():
+        picture = checkpoints_figure(json.loads((exp / "results.json").read_text()), img / "learn_checkpoints.png")
+        if picture is not None:
+            print(picture)
     report = _latest_report(exp)
     if report is not None:
         print(rollout_strip(report, img / "learn_rollout.png"))
