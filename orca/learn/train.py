@@ -263,8 +263,7 @@ class LossLog(logging.Filter):
         csv = out_dir / "loss.csv"
         if keep_earlier and csv.is_file():
             first = self.points[0][0]
-            earlier = [(int(a), float(b)) for a, b in (r.split(",") for r in csv.read_text().splitlines()[1:] if r)]
-            self.points = [p for p in earlier if p[0] < first] + self.points
+            self.points = [p for p in _read_loss_csv(csv) if p[0] < first] + self.points
         tmp = csv.with_suffix(".csv.tmp")
         tmp.write_text("step,loss\n" + "".join(f"{n},{v:.6g}\n" for n, v in self.points))
         tmp.replace(csv)  # a crash while writing never loses the earlier run's curve
@@ -286,6 +285,18 @@ class LossLog(logging.Filter):
         fig.savefig(path)
         plt.close(fig)
         return path
+
+
+def _read_loss_csv(path: Path) -> list[tuple[int, float]]:
+    """The (step, loss) rows of a ``loss.csv``; a row that does not parse (an edited file) is left out."""
+    points = []
+    for row in path.read_text().splitlines()[1:]:
+        try:
+            step, loss = row.split(",")
+            points.append((int(step), float(loss)))
+        except ValueError:
+            continue
+    return points
 
 
 def checkpoint_step(output_dir: Path) -> int:

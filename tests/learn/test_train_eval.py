@@ -41,6 +41,16 @@ def test_loss_log_reads_lerobots_lines_and_rounded_steps():
     assert resumed.points == [(2500, 0.39)]
 
 
+def test_loss_log_of_a_resumed_run_keeps_the_earlier_leg(tmp_path):
+    from orca.learn.train import LossLog
+
+    (tmp_path / "loss.csv").write_text("step,loss\n100,2.0\nedited by hand\n200,1.5\n300,1.0\n")
+    log = LossLog(log_freq=100, start=200)  # resumed from the step-200 checkpoint: the step-300 point is replaced
+    log.feed("step:300 loss:1.2")
+    assert log.write(tmp_path, keep_earlier=True) == tmp_path / "loss.png"
+    assert (tmp_path / "loss.csv").read_text() == "step,loss\n100,2\n200,1.5\n300,1.2\n"
+
+
 def test_resume_continues_a_moved_run_and_keeps_its_loss_curve(trained, tmp_path):
     """resume=true on a copy of a run: training goes on from its last step, in the copy, with the whole curve."""
     import shutil
