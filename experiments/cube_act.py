@@ -34,9 +34,13 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 SIZES = {
-    "full": {"camera": 224, "policy": "act", "steps": 100_000, "batch_size": 8, "policy_overrides": []},
-    "cpu": {"camera": 96, "policy": "act_cpu", "steps": 2000, "batch_size": 8, "policy_overrides": []},
-}
+    "full": {"camera": 224, "policy": "act", "steps": 100_000, "batch_size": 8, "save_freq": 20_000,
+             "policy_overrides": []},
+    "cpu": {"camera": 64, "policy": "act_cpu", "steps": 6000, "batch_size": 8, "save_freq": 1000,
+            "policy_overrides": []},
+}  # fmt: skip
+#: the held-out seeds: the first 10 are "the 10 held-out seeds", all 50 the wider check (EvalSettings' default seed)
+HELD_OUT_SEED = 1_000_000
 
 
 def say(msg: str) -> None:
@@ -47,24 +51,39 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--size", choices=sorted(SIZES), default="cpu")
     ap.add_argument("--out", type=Path, default=None)
+    ap.add_argument("--demonstrator", choices=("plan", "expert"), default="plan",
+                    help="source of the demonstrations: the offline-optimised plan (default) or the sampling expert")
     ap.add_argument("--demos", type=int, default=10)
-    ap.add_argument("--rollouts", type=int, default=10)
+    ap.add_argument("--rollouts", type=int, default=10, help="rollouts per checkpoint (the first held-out seeds)")
+    ap.add_argument("--final-rollouts", type=int, default=50, help="rollouts of the last checkpoint")
     ap.add_argument("--episode-s", type=float, default=10.0, help="longest demonstration / rollout (s)")
     ap.add_argument("--steps", type=int, default=None, help="override the size's training steps")
+    ap.add_argument("--camera", type=int, default=None, help="override the size's camera size (px, square)")
+    ap.add_argument("--policy", default=None, help="override the size's policy (conf/policy/<name>)")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="policy field override, e.g. --set n_action_steps=10 (repeatable)")
     ap.add_argument("--device", default="auto")
-    ap.add_argument("--num-workers", type=int, default=2)
+    ap.add_argument("--num-workers", type=int, default=1)
+    ap.add_argument("--no-baseline", action="store_true", help="skip the hold-still baseline")
     args = ap.parse_args()
     size = dict(SIZES[args.size])
     if args.steps:
         size["steps"] = args.steps
+    if args.camera:
+        size["camera"] = args.camera
+    if args.policy:
+        size["policy"] = args.policy
+    size["policy_overrides"] = [*size["policy_overrides"], *args.set]
     out = (args.out or REPO / "outputs" / "experiments" / f"cube_act_{args.size}").resolve()
     out.mkdir(parents=True, exist_ok=True)
     cam = size["camera"]
+    prev = json.loads((out / "results.json").read_text()) if (out / "results.json").is_file() else {}
     results: dict = {
         "experiment": "cube reorientation: demonstrations -> ACT -> rollouts", "size": args.size,
         "date": datetime.date.today().isoformat(), "machine": _machine(), "settings": {**vars(args), **size},
     }  # fmt: skip
     results["settings"]["out"] = str(out)
+    results["wall_s"] = dict(prev.get("wall_s") or {})
 
     # 1. demonstrations
     from orca.learn.recording import record
@@ -73,22 +92,22 @@ def main() -> None:
     started = time.perf_counter()
     have = _episodes(root)
     if have < args.demos:
-        say(f"recording {args.demos - have} expert demonstration(s) into {root}")
+        say(f"recording {args.demos - have} demonstration(s) (source={args.demonstrator}) into {root}")
         rec = record([
-            "task=cube", f"task.camera_width={cam}", f"task.camera_height={cam}", f"recorder.root={root}",
-            f"recorder.num_episodes={args.demos - have}", f"recorder.episode_time_s={args.episode_s}",
-            "recorder.keyboard=false", "seed=0",
+            "task=cube", f"source={args.demonstrator}", f"task.camera_width={cam}", f"task.camera_height={cam}",
+            f"recorder.root={root}", f"recorder.num_episodes={args.demos - have}",
+            f"recorder.episode_time_s={args.episode_s}", "recorder.keyboard=false", "seed=0",
         ], status=False, echo=say)  # fmt: skip
         results["record"] = {
-            "saved": rec.episodes_saved, "discarded_failures": rec.discarded, "frames": rec.frames,
-            "expert_success_rate_over_resets": rec.episodes_saved / max(1, rec.episodes_saved + rec.discarded),
-            "wall_s": time.perf_counter() - started,
+            "demonstrator": args.demonstrator, "saved": rec.episodes_saved, "discarded_failures": rec.discarded,
+            "frames": rec.frames,
+            "success_rate_over_resets": rec.episodes_saved / max(1, rec.episodes_saved + rec.discarded),
         }  # fmt: skip
+        results["wall_s"]["record"] = time.perf_counter() - started
         _save(out, results)
     else:
         say(f"{have} demonstrations already in {root}")
-        results["record"] = json.loads((out / "results.json").read_text()).get("record", {}) if (
-            out / "results.json").is_file() else {}  # fmt: skip
+        results["record"] = prev.get("record", {})
     results["dataset"] = _dataset_summary(root)
 
     # 2. training (lerobot-train): a new run, or the earlier run continued to more steps
@@ -97,14 +116,13 @@ def main() -> None:
     run = out / "train"
     ckpt = run / "checkpoints" / "last" / "pretrained_model"
     policy = _policy_config(size["policy"], size["policy_overrides"])
-    prev = json.loads((out / "results.json").read_text()) if (out / "results.json").is_file() else {}
-    legs = list(prev.get("train", {}).get("legs") or ([prev["train"]] if prev.get("train") else []))
+    legs = list(prev.get("train", {}).get("legs") or [])
     at = checkpoint_step(run) if (ckpt / "config.json").is_file() else 0
     if at < size["steps"]:
         settings = TrainSettings(
             dataset_root=root, policy=policy, steps=size["steps"], batch_size=size["batch_size"], device=args.device,
-            num_workers=args.num_workers, output_dir=run, save_freq=max(1, size["steps"] // 3),
-            log_freq=max(1, size["steps"] // 30), seed=1000, resume=at > 0,
+            num_workers=args.num_workers, output_dir=run, save_freq=min(size["save_freq"], size["steps"]),
+            log_freq=max(1, min(100, size["steps"] // 30)), seed=1000, resume=at > 0,
         )  # fmt: skip
         say(f"training {size['policy']} for {size['steps']} steps" + (f" (continuing from step {at})" if at else ""))
         res = train(settings, echo=say)
@@ -114,51 +132,88 @@ def main() -> None:
         say(f"reusing checkpoint {ckpt} (step {at})")
     step = checkpoint_step(run)
     results["train"] = {"steps": step, "wall_s": sum(leg["wall_s"] for leg in legs), "legs": legs,
-                        "final_loss": _final_loss(run)}  # fmt: skip
+                        "final_loss": _final_loss(run), "policy": policy}  # fmt: skip
+    results["wall_s"]["train"] = results["train"]["wall_s"]
     _save(out, results)
 
-    # 3. closed-loop evaluation of this checkpoint (reused when it was already evaluated; earlier steps' kept)
-    from orca.learn.evaluate import EvalSettings, run_eval
-
+    # 3. closed-loop evaluation: every checkpoint on the first --rollouts held-out seeds (success against training
+    #    steps), the last one on --final-rollouts seeds; evaluations already done are reused
     evals = dict(prev.get("evals") or {})
-    if prev.get("eval") and not evals:  # a results.json from before evaluations were kept per step
-        evals[str(prev["eval"].get("checkpoint_step", legs[0]["steps"] if legs else step))] = prev["eval"]
-    done = evals.get(str(step)) or {}
-    if done.get("episodes") == args.rollouts and Path(done.get("report", "")).is_file():
-        say(f"reusing the evaluation in {done['report']}")
-    else:
-        say(f"evaluating {args.rollouts} rollouts of the step-{step} checkpoint")
-        started = time.perf_counter()
-        eval_out = out / "eval" if not evals else out / f"eval_step{step:06d}"
-        report, eval_dir = run_eval([
-            "task=cube", f"policy.path={ckpt}", f"eval.episodes={args.rollouts}", f"eval.episode_s={args.episode_s}",
-            f"eval.output_dir={eval_out}", f"policy.device={args.device}",
-        ], echo=say)  # fmt: skip
-        lo, hi = report.interval
-        done = {
-            "checkpoint_step": step,
-            "successes": report.successes, "episodes": report.n, "success_rate": report.rate, "wilson95": [lo, hi],
-            "mean_final_alignment": sum(e.final.get("alignment", 0.0) for e in report.episodes) / report.n,
-            "best_alignment_per_episode": [max(e.curve) if e.curve else None for e in report.episodes],
-            "time_to_success_s": [e.time_to_success_s for e in report.episodes],
-            "wall_s": time.perf_counter() - started, "report": str(eval_dir / "report.json"),
-            "seeds": [e.seed for e in report.episodes],
-        }  # fmt: skip
-    evals[str(step)] = done
-    results["eval"], results["evals"] = done, dict(sorted(evals.items(), key=lambda kv: int(kv[0])))
+    for ck in _checkpoints(run):
+        n = args.final_rollouts if ck == step else args.rollouts
+        evals[str(ck)] = _evaluate(run, ck, n, args, out, evals.get(str(ck)) or {})
+        results["evals"] = dict(sorted(evals.items(), key=lambda kv: int(kv[0])))
+        results["wall_s"]["eval"] = sum(e.get("wall_s", 0.0) for e in evals.values())
+        _save(out, results)
+    done = evals[str(step)]
+    results["eval"] = done
+    results["headline"] = {
+        "first_10": _subset(done, args.rollouts), f"all_{done['episodes']}": _subset(done, done["episodes"]),
+    }
     _save(out, results)
 
     # 4. the floor: a policy that holds the hand still, on the same held-out seeds
-    base = hold_baseline(args.rollouts, args.episode_s, seed=EvalSettings().seed)
-    results["hold_baseline"] = {"successes": base.successes, "episodes": base.n, "success_rate": base.rate,
-                                "wilson95": list(base.interval), "seeds": [e.seed for e in base.episodes],
-                                "best_alignment_per_episode": [max(e.curve) if e.curve else None
-                                                               for e in base.episodes]}  # fmt: skip
-    _save(out, results)
-    print(json.dumps(results, indent=2))
-    ev = results["eval"]
-    say(f"ACT {ev['successes']}/{ev['episodes']} (hold-still baseline {base.successes}/{base.n})  "
-        f"(results in {out / 'results.json'})")
+    if not args.no_baseline:
+        if prev.get("hold_baseline", {}).get("episodes") == args.rollouts:
+            results["hold_baseline"] = prev["hold_baseline"]
+        else:
+            base = hold_baseline(args.rollouts, args.episode_s, seed=HELD_OUT_SEED)
+            results["hold_baseline"] = {
+                "successes": base.successes, "episodes": base.n, "success_rate": base.rate,
+                "wilson95": list(base.interval), "seeds": [e.seed for e in base.episodes],
+                "best_alignment_per_episode": [max(e.curve) if e.curve else None for e in base.episodes],
+            }  # fmt: skip
+        _save(out, results)
+    print(json.dumps(results, indent=2, default=str))
+    h = results["headline"]
+    say(f"ACT step {step}: {h['first_10']['successes']}/{h['first_10']['episodes']} on the first held-out seeds, "
+        f"{done['successes']}/{done['episodes']} on all ({100 * done['success_rate']:.0f} %, Wilson 95 % "
+        f"{100 * done['wilson95'][0]:.0f}-{100 * done['wilson95'][1]:.0f} %); results in {out / 'results.json'}")
+
+
+def _checkpoints(run: Path) -> list[int]:
+    """Steps of the saved checkpoints (``checkpoints/<step>/pretrained_model``), ascending."""
+    d = run / "checkpoints"
+    steps = [int(p.name) for p in d.iterdir() if p.name.isdigit() and (p / "pretrained_model").is_dir()] if d.is_dir() else []
+    return sorted(steps)
+
+
+def _subset(ev: dict, n: int) -> dict:
+    """Successes and the Wilson interval over the first ``n`` seeds of an evaluation."""
+    from orca.learn.stats import wilson_interval
+
+    ok = ev["per_seed_success"][:n]
+    lo, hi = wilson_interval(sum(ok), len(ok), 0.95)
+    return {"successes": int(sum(ok)), "episodes": len(ok), "success_rate": sum(ok) / len(ok), "wilson95": [lo, hi]}
+
+
+def _evaluate(run: Path, step: int, n: int, args: argparse.Namespace, out: Path, done: dict) -> dict:
+    """``orca eval`` of one checkpoint on the first ``n`` held-out seeds (reused when already done)."""
+    from orca.learn.evaluate import run_eval
+
+    if done.get("episodes") == n and Path(done.get("report", "")).is_file():
+        say(f"reusing the evaluation of step {step} ({done['successes']}/{n})")
+        return done
+    say(f"evaluating {n} rollouts of the step-{step} checkpoint")
+    started = time.perf_counter()
+    ckpt = run / "checkpoints" / f"{step:06d}" / "pretrained_model"
+    if not ckpt.is_dir():
+        ckpt = run / "checkpoints" / str(step) / "pretrained_model"
+    report, eval_dir = run_eval([
+        "task=cube", f"policy.path={ckpt}", f"eval.episodes={n}", f"eval.episode_s={args.episode_s}",
+        f"eval.output_dir={out / f'eval_step{step:06d}'}", f"policy.device={args.device}", f"eval.seed={HELD_OUT_SEED}",
+    ], echo=say)  # fmt: skip
+    lo, hi = report.interval
+    return {
+        "checkpoint_step": step,
+        "successes": report.successes, "episodes": report.n, "success_rate": report.rate, "wilson95": [lo, hi],
+        "per_seed_success": [bool(e.success) for e in report.episodes],
+        "mean_final_alignment": sum(e.final.get("alignment", 0.0) for e in report.episodes) / report.n,
+        "best_alignment_per_episode": [max(e.curve) if e.curve else None for e in report.episodes],
+        "time_to_success_s": [e.time_to_success_s for e in report.episodes],
+        "wall_s": time.perf_counter() - started, "report": str(eval_dir / "report.json"),
+        "seeds": [e.seed for e in report.episodes],
+    }  # fmt: skip
 
 
 class HoldStill:

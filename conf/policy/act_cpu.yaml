@@ -9,6 +9,6 @@ n_encoder_layers: 2
 n_decoder_layers: 1
 n_vae_encoder_layers: 2
 chunk_size: 20
-n_action_steps: 20
+n_action_steps: 10      # re-plan every 1/3 s at 30 fps (half the chunk): closed-loop enough to track a demonstration
 optimizer_lr: 0.0001
 optimizer_lr_backbone: 0.0001

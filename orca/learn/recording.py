@@ -100,12 +100,24 @@ def recording_overrides(overrides: Sequence[str]) -> tuple[list[str], list[str]]
         for key in ("camera_width", "camera_height"):  # the sink resizes to the size the dataset stores
             if key in task and not _given(out, f"sink.{key}"):
                 out.append(f"sink.{key}={int(task[key])}")
-    if source_type == "expert" and not _given(out, "pipeline.deterministic"):
+    if _is_demonstrator(source_type) and not _given(out, "pipeline.deterministic"):
         out.append("pipeline.deterministic=true")
-        notes.append("pipeline.deterministic=true (the expert plans slower than real time; simulated time)")
-    if source_type == "expert" and not _given(out, "recorder.discard_failures"):
+        notes.append(f"pipeline.deterministic=true (source={source_type} is a scripted demonstrator: simulated time)")
+    if _is_demonstrator(source_type) and not _given(out, "recorder.discard_failures"):
         out.append("recorder.discard_failures=true")
     return out, notes
+
+
+def _is_demonstrator(source_type: str) -> bool:
+    """Whether ``source=<source_type>`` is a scripted demonstrator (class attribute ``demonstrator = True``)."""
+    if not source_type:
+        return False
+    from orca.pipeline.registry import UnknownComponentError, get
+
+    try:
+        return bool(getattr(get("source", source_type), "demonstrator", False))
+    except UnknownComponentError:
+        return False
 
 
 @dataclass
@@ -159,7 +171,7 @@ def record(
     for node in nodes.values():
         if node is not sink and node is not recorder and callable(getattr(node, "reset_episode", None)):
             resets.append(lambda seed, t, node=node: reset_component(node, seed, t) and None)
-        if getattr(node, "name", "") == "expert" and sink is not None:
+        if hasattr(node, "state_provider") and sink is not None:  # a demonstrator that reads privileged state
             node.state_provider = privileged_state_of(sink)  # type: ignore[attr-defined]
     recorder.on_reset = (lambda seed, t: [r(seed, t) for r in resets] and None) if resets else None
     recorder.success_fn = success_fn(pipeline.context.task)

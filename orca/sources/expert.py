@@ -59,6 +59,8 @@ class ExpertSource(Source):
     config: ExpertConfig
     inputs = {"observation": Port(Observation, feedback=True, doc="the sink's last observation (privileged extras)")}
     outputs = {"joints": OrcaJointPositions}
+    #: a scripted demonstrator: `orca record` runs it in simulated time and keeps successful episodes only
+    demonstrator = True
 
     def __init__(self, config: ExpertConfig, context: RunContext) -> None:
         super().__init__(config, context)
