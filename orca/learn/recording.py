@@ -58,9 +58,15 @@ def recording_overrides(overrides: Sequence[str]) -> tuple[list[str], list[str]]
         out.insert(0, "sink=sim")
         notes.append("sink=sim (a simulation task)")
     sink_choice = _value(out, "sink")
-    if not _selected(out, "source") and sim_task and task_name == "cube" and sink_choice in (None, "sim"):
-        out.insert(0, "source=expert")
-        notes.append("source=expert (scripted demonstrations; pass source=<teleop source> to teleoperate)")
+    if not _selected(out, "source") and sim_task and sink_choice in (None, "sim"):
+        from orca.sources.plan import shipped_plan_path
+
+        side = str(task.get("side") or "right")
+        if shipped_plan_path(str(task.get("name")), side).is_file():
+            out.insert(0, "source=plan")
+            notes.append(
+                f"source=plan (the {task.get('name')} task's demonstrator plan; pass source=<teleop source> to teleoperate)"
+            )
     composed = compose(out)
     sink_type = str((composed.get("sink") or {}).get("type", ""))
     source_type = str((composed.get("source") or {}).get("type", ""))

@@ -1,8 +1,8 @@
 """Fixtures of the learning tests: a small dataset recorded once per session by the real CLI, headless.
 
 Everything runs the commands a user runs (``orca record``, ``orca train``, ``orca eval``) in subprocesses, so
-the dataset is loaded by a fresh process exactly as lerobot tools would load it.  Cameras are 64x64 and the expert
-is lighter than its defaults to keep the suite within its time budget; the recording path is the same.
+the dataset is loaded by a fresh process exactly as lerobot tools would load it.  Cameras are 64x64 and the
+demonstrator is the task's default (source=plan); the recording path is the same.
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ REPO = Path(__file__).resolve().parents[2]
 #: a short, light recording session (64x64 cameras, 1 s episodes kept whatever their outcome)
 RECORD_FAST = [
     "task=cube", "task.camera_width=64", "task.camera_height=64", "recorder.episode_time_s=1.0",
-    "recorder.discard_failures=false", "source.samples=8", "source.horizon_s=0.2", "-q",
+    "recorder.discard_failures=false", "-q",
 ]  # fmt: skip
 
 

@@ -101,3 +101,15 @@ def test_orca_record_with_the_plan_keeps_every_episode_of_fixed_seeds(tmp_path):
     ], status=False, echo=lambda m: None)  # fmt: skip
     assert res.episodes_saved == 3 and res.discarded == 0, f"saved {res.episodes_saved}, discarded {res.discarded}"
     assert res.frames < 3 * 10 * 30  # every episode ended on success, before the time limit
+
+
+def test_orca_record_defaults_to_the_plan_and_treats_every_demonstrator_alike():
+    from orca.learn.recording import recording_overrides
+
+    out, notes = recording_overrides(["task=cube"])
+    assert "source=plan" in out and any("source=plan" in n for n in notes)
+    for source in ("plan", "expert"):
+        out, _ = recording_overrides(["task=cube", f"source={source}"])
+        assert "pipeline.deterministic=true" in out and "recorder.discard_failures=true" in out
+    out, _ = recording_overrides(["task=cube", "source=poses"])  # not a demonstrator: real time, keep everything
+    assert "pipeline.deterministic=true" not in out and "recorder.discard_failures=true" not in out
