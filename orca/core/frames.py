@@ -7,6 +7,8 @@ same definition makes +x point to the little-finger side, so left landmarks are 
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 WRIST, INDEX_MCP, MIDDLE_MCP, PINKY_MCP = 0, 5, 9, 17
@@ -23,26 +25,32 @@ def wrist_frame_rotation(points: np.ndarray, handedness: str = "right", min_area
     flat to define a frame.
     """
     p = np.asarray(points, dtype=np.float64)
-    wrist = p[WRIST]
-    a = p[INDEX_MCP] - wrist
-    b = p[PINKY_MCP] - wrist
+    # Scalar arithmetic on the four palm points: every source calls this once per frame, and numpy's per-call
+    # overhead on 3-vectors (np.cross, np.linalg.norm) costs several times the arithmetic itself.
+    (w0, w1, w2), (i0, i1, i2), (m0, m1, m2), (k0, k1, k2) = p[[WRIST, INDEX_MCP, MIDDLE_MCP, PINKY_MCP]].tolist()
+    a0, a1, a2 = i0 - w0, i1 - w1, i2 - w2
+    b0, b1, b2 = k0 - w0, k1 - w1, k2 - w2
     # For a right hand (index - wrist) x (pinky - wrist) points out of the palm; a left hand is mirrored.
-    n = np.cross(a, b) if handedness == "right" else np.cross(b, a)
-    area = 0.5 * float(np.linalg.norm(n))
-    if not np.isfinite(area) or area < min_area_m2:
+    if handedness != "right":
+        a0, a1, a2, b0, b1, b2 = b0, b1, b2, a0, a1, a2
+    n0, n1, n2 = a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
+    nn = math.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
+    area = 0.5 * nn
+    if not math.isfinite(area) or area < min_area_m2:
         raise DegeneratePalmError(
             f"degenerate palm: the wrist, index and pinky knuckles span {area * 1e4:.2f} cm² (need ≥ "
             f"{min_area_m2 * 1e4:.2f} cm²); the frame is dropped"
         )
-    z = n / np.linalg.norm(n)
-    y = p[MIDDLE_MCP] - wrist
-    y = y - z * float(y @ z)
-    ny = float(np.linalg.norm(y))
+    z0, z1, z2 = n0 / nn, n1 / nn, n2 / nn
+    y0, y1, y2 = m0 - w0, m1 - w1, m2 - w2
+    d = y0 * z0 + y1 * z1 + y2 * z2
+    y0, y1, y2 = y0 - d * z0, y1 - d * z1, y2 - d * z2
+    ny = math.sqrt(y0 * y0 + y1 * y1 + y2 * y2)
     if ny < 1e-6:
         raise DegeneratePalmError("degenerate palm: the middle knuckle lies on the palm normal; the frame is dropped")
-    y /= ny
-    x = np.cross(y, z)
-    return np.stack([x, y, z], axis=1)
+    y0, y1, y2 = y0 / ny, y1 / ny, y2 / ny
+    # columns x = y × z, y, z
+    return np.array([[y1 * z2 - y2 * z1, y0, z0], [y2 * z0 - y0 * z2, y1, z1], [y0 * z1 - y1 * z0, y2, z2]])
 
 
 def to_wrist_frame(points: np.ndarray, handedness: str = "right") -> tuple[np.ndarray, np.ndarray]:

@@ -248,9 +248,9 @@ class Pose:
         q = np.asarray(self.quaternion, dtype=np.float64).reshape(-1)
         if p.shape != (3,) or q.shape != (4,):
             raise ValueError(f"a Pose needs position (3,) and quaternion (4,), got {p.shape} and {q.shape}")
-        if not (np.all(np.isfinite(p)) and np.all(np.isfinite(q))):
+        if not (np.isfinite(p).all() and np.isfinite(q).all()):
             raise ValueError("a Pose must be finite: position or quaternion holds NaN or inf")
-        n = float(np.linalg.norm(q))
+        n = math.sqrt(float(q @ q))
         if not 0.5 < n < 1.5:
             raise ValueError(f"the quaternion must be (close to) unit length, got norm {n:.3f}")
         object.__setattr__(self, "position", _frozen(p))
@@ -304,10 +304,11 @@ class HandFrame:
         lm = np.asarray(self.landmarks, dtype=np.float64)
         if lm.shape != (NUM_LANDMARKS, 3):
             raise ValueError(f"a HandFrame needs 21×3 landmarks, got shape {lm.shape}: pass a (21, 3) array in metres")
-        if not np.all(np.isfinite(lm)):
+        if not np.isfinite(lm).all():
             rows = sorted({int(i) for i in np.argwhere(~np.isfinite(lm))[:, 0]})
             raise ValueError(f"HandFrame landmarks hold NaN or inf at {', '.join(LANDMARK_NAMES[i] for i in rows)}")
-        span = float(np.max(np.linalg.norm(lm - lm[0], axis=1)))
+        d = lm - lm[0]
+        span = math.sqrt(float((d * d).sum(axis=1).max()))
         if span > 1.0:
             raise ValueError(
                 f"HandFrame landmarks span {span:.2f} m from the wrist: they must be metres in the wrist frame "

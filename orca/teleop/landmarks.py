@@ -10,6 +10,7 @@ flip the palm normal, which the conformance tests catch.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -38,6 +39,7 @@ WEBXR_TO_MEDIAPIPE: tuple[int, ...] = (0, 1, 2, 3, 4, 6, 7, 8, 9, 11, 12, 13, 14
 #: OpenXR XR_EXT_hand_tracking 26 (0 = palm, 1 = wrist, …) → MediaPipe 21; the Hand Tracking Streamer app already
 #: sends its landmarks in this reduced order.
 OPENXR_TO_MEDIAPIPE: tuple[int, ...] = (1, 2, 3, 4, 5, 7, 8, 9, 10, 12, 13, 14, 15, 17, 18, 19, 20, 22, 23, 24, 25)
+_WEBXR_TO_MEDIAPIPE = np.array(WEBXR_TO_MEDIAPIPE)
 
 
 def webxr_to_mediapipe(joints: np.ndarray) -> np.ndarray:
@@ -45,7 +47,7 @@ def webxr_to_mediapipe(joints: np.ndarray) -> np.ndarray:
     j = np.asarray(joints, dtype=np.float64)
     if j.shape != (25, 3):
         raise ValueError(f"WebXR hands have 25 joints of 3 coordinates, got shape {j.shape}")
-    return j[list(WEBXR_TO_MEDIAPIPE)]
+    return j[_WEBXR_TO_MEDIAPIPE]
 
 
 def hand_frame(
@@ -96,23 +98,41 @@ def hand_frame(
 # --- poses ------------------------------------------------------------------------------------------------------
 def quat_from_matrix(r: np.ndarray) -> np.ndarray:
     """Unit quaternion (w, x, y, z) of a 3×3 rotation matrix (Shepperd's method: stable for every rotation)."""
-    m = np.asarray(r, dtype=np.float64)
-    tr = m[0, 0] + m[1, 1] + m[2, 2]
+    # Python floats, not numpy scalars: this runs once per tracked frame, and a numpy scalar op costs ~10x more.
+    (m00, m01, m02), (m10, m11, m12), (m20, m21, m22) = np.asarray(r, dtype=np.float64)[:3, :3].tolist()
+    tr = m00 + m11 + m22
     if tr > 0:
         s = 2.0 * math.sqrt(tr + 1.0)
-        q = [0.25 * s, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s]
-    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
-        s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
-        q = [(m[2, 1] - m[1, 2]) / s, 0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s]
-    elif m[1, 1] > m[2, 2]:
-        s = 2.0 * math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
-        q = [(m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s]
+        q = [0.25 * s, (m21 - m12) / s, (m02 - m20) / s, (m10 - m01) / s]
+    elif m00 > m11 and m00 > m22:
+        s = 2.0 * math.sqrt(1.0 + m00 - m11 - m22)
+        q = [(m21 - m12) / s, 0.25 * s, (m01 + m10) / s, (m02 + m20) / s]
+    elif m11 > m22:
+        s = 2.0 * math.sqrt(1.0 + m11 - m00 - m22)
+        q = [(m02 - m20) / s, (m01 + m10) / s, 0.25 * s, (m12 + m21) / s]
     else:
-        s = 2.0 * math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
-        q = [(m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s]
-    q = np.asarray(q)
-    q /= np.linalg.norm(q)
-    return q if q[0] >= 0 else -q
+        s = 2.0 * math.sqrt(1.0 + m22 - m00 - m11)
+        q = [(m10 - m01) / s, (m02 + m20) / s, (m12 + m21) / s, 0.25 * s]
+    n = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
+    return np.array([v / n for v in q] if q[0] >= 0 else [-v / n for v in q])
+
+
+def is_rigid_column_major(m: Sequence[float], atol: float = 1e-3) -> bool:
+    """Whether 16 finite floats (a column-major 4×4, as WebXR sends) hold a proper rotation: RᵀR = I within
+    ``atol`` (the diagonal, as ``np.allclose``, within ``atol`` + 1e-5) and det R > 0.
+
+    Scalar arithmetic on the nine numbers: the Quest decoder checks two matrices per message, and ``np.allclose``
+    plus ``np.linalg.det`` on a 3×3 cost ~20x more than the arithmetic.
+    """
+    a0, a1, a2, _, b0, b1, b2, _, c0, c1, c2 = m[:11]  # the rotation's three columns (row 3 is 0, 0, 0, 1)
+    diag = atol + 1e-5
+    if not (abs(a0 * a0 + a1 * a1 + a2 * a2 - 1.0) <= diag and abs(b0 * b0 + b1 * b1 + b2 * b2 - 1.0) <= diag
+            and abs(c0 * c0 + c1 * c1 + c2 * c2 - 1.0) <= diag):  # fmt: skip
+        return False
+    if not (abs(a0 * b0 + a1 * b1 + a2 * b2) <= atol and abs(a0 * c0 + a1 * c1 + a2 * c2) <= atol
+            and abs(b0 * c0 + b1 * c1 + b2 * c2) <= atol):  # fmt: skip
+        return False
+    return a0 * (b1 * c2 - b2 * c1) - a1 * (b0 * c2 - b2 * c0) + a2 * (b0 * c1 - b1 * c0) >= 0
 
 
 def pose_from_column_major(values: np.ndarray | list[float], frame: str = "operator") -> Pose:
@@ -121,10 +141,9 @@ def pose_from_column_major(values: np.ndarray | list[float], frame: str = "opera
     if m.shape != (16,):
         raise ValueError(f"a 4×4 pose matrix needs 16 numbers, got {m.shape[0]}")
     t = m.reshape(4, 4, order="F")
-    r = t[:3, :3]
-    if not np.allclose(r.T @ r, np.eye(3), atol=1e-3) or np.linalg.det(r) < 0:
+    if not np.isfinite(m).all() or not is_rigid_column_major(m.tolist()):
         raise ValueError("the pose matrix's rotation part is not a rotation")
-    return Pose(position=t[:3, 3].copy(), quaternion=quat_from_matrix(r), frame=frame)
+    return Pose(position=t[:3, 3].copy(), quaternion=quat_from_matrix(t[:3, :3]), frame=frame)
 
 
 def unity_to_openxr_points(points: np.ndarray) -> np.ndarray:

@@ -31,7 +31,7 @@ import numpy as np
 
 from orca.core.types import HandFrame, Pose
 from orca.teleop._runtime import Counters
-from orca.teleop.landmarks import hand_frame, pose_from_column_major, webxr_to_mediapipe
+from orca.teleop.landmarks import hand_frame, is_rigid_column_major, pose_from_column_major, webxr_to_mediapipe
 
 PROTOCOL_VERSION = 1
 SIDES = ("right", "left")
@@ -46,18 +46,27 @@ def _reject_constant(name: str) -> float:
     raise _Drop("nan")  # JSON's NaN / Infinity / -Infinity literals
 
 
-def _is_number(v: object) -> bool:
-    return isinstance(v, int | float) and not isinstance(v, bool)
+#: one decoder for every message (``json.loads`` with a keyword builds a new ``JSONDecoder`` per call)
+_JSON = json.JSONDecoder(parse_constant=_reject_constant)
+
+
+#: the exact types ``json.loads`` gives numbers (``bool`` is a subclass of ``int``, so ``isinstance`` would let
+#: ``true`` through); one set lookup per value keeps the check at C speed (``map``) on the ~110 numbers a message holds
+_NUMBER_TYPES = frozenset((int, float))
 
 
 def _numbers(value: object, n: int) -> np.ndarray:
-    """``n`` finite numbers (a JSON list), or a drop: ``shape`` for a wrong length, ``malformed`` for non-numbers."""
+    """``n`` finite numbers (a JSON list), or a drop: ``shape`` for a wrong length, ``malformed`` for non-numbers
+    (null, strings, booleans, nested lists), ``nan`` for values that are not finite."""
     if not isinstance(value, list) or len(value) != n:
         raise _Drop("shape")
-    if not all(_is_number(v) for v in value):
-        raise _Drop("malformed")  # null, strings, booleans, nested lists
-    arr = np.asarray(value, dtype=np.float64)
-    if not np.all(np.isfinite(arr)):
+    if not all(map(_NUMBER_TYPES.__contains__, map(type, value))):
+        raise _Drop("malformed")
+    try:
+        arr = np.array(value, dtype=np.float64)
+    except OverflowError:  # an integer beyond float range (json reads 1e999 as inf, but 1 and 400 zeros as an int)
+        raise _Drop("nan") from None
+    if not np.isfinite(arr).all():
         raise _Drop("nan")
     return arr
 
@@ -65,7 +74,7 @@ def _numbers(value: object, n: int) -> np.ndarray:
 def _joints(value: object) -> np.ndarray:
     if not isinstance(value, list) or len(value) != 25:
         raise _Drop("shape")
-    if not all(isinstance(j, list) and len(j) == 3 for j in value):
+    if not all(type(j) is list and len(j) == 3 for j in value):
         raise _Drop("shape")
     return _numbers([v for j in value for v in j], 75).reshape(25, 3)
 
@@ -157,8 +166,16 @@ class TelemetryDecoder:
         self.bucket = TokenBucket(rate_hz=max_rate_hz, burst=max(8.0, max_rate_hz / 10))
         self.monotonic = monotonic or time.monotonic
         self.last_timestamp: dict[int, float] = {}
-        self.head_pose: Pose | None = None
+        self._head: list[float] | None = None  # the newest valid head matrix (column-major)
+        self._head_pose: Pose | None = None
         self.hello: dict | None = None
+
+    @property
+    def head_pose(self) -> Pose | None:
+        """The headset's pose in the newest telemetry that had one (built on demand: nothing per message reads it)."""
+        if self._head_pose is None and self._head is not None:
+            self._head_pose = pose_from_column_major(self._head)
+        return self._head_pose
 
     def feed(self, text: str | bytes, host_wall_s: float, receive_time: float | None = None) -> list[HandFrame]:
         """The hand frames in one message (empty when it holds none or was dropped)."""
@@ -175,7 +192,9 @@ class TelemetryDecoder:
 
     def _decode(self, text: str | bytes, host_wall_s: float, now: float) -> list[HandFrame]:
         try:
-            msg = json.loads(text, parse_constant=_reject_constant)
+            if isinstance(text, bytes | bytearray):  # what json.loads does with bytes
+                text = text.decode(json.detect_encoding(text), "surrogatepass")
+            msg = _JSON.decode(text)
         except (ValueError, UnicodeDecodeError, RecursionError):
             raise _Drop("malformed") from None
         if not isinstance(msg, dict) or not isinstance(msg.get("type"), str):
@@ -218,13 +237,16 @@ class TelemetryDecoder:
         hands = msg.get("hands", {})
         if not isinstance(hands, dict) or any(k not in SIDES for k in hands):
             raise _Drop("malformed")
-        parsed: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        parsed: dict[str, tuple[list[float], np.ndarray]] = {}
         for side, h in hands.items():
             if not isinstance(h, dict):
                 raise _Drop("malformed")
-            parsed[side] = (_numbers(h.get("wrist"), 16), _joints(h.get("joints")))
+            wrist = h.get("wrist")
+            _numbers(wrist, 16)  # checked; the list itself feeds the scalar rigidity check below
+            parsed[side] = (wrist, _joints(h.get("joints")))  # type: ignore[assignment]
         head = msg.get("head")
-        head_m = _numbers(head, 16) if head is not None else None
+        if head is not None:
+            _numbers(head, 16)
 
         last = self.last_timestamp.get(se)
         if last is not None and ts <= last:
@@ -234,15 +256,16 @@ class TelemetryDecoder:
             raise _Drop("stale")
         self.last_timestamp = {se: float(ts)}  # a new session forgets the old one's clock
         epoch = self.epochs.session(se)
-        if head_m is not None:
-            try:
-                self.head_pose = pose_from_column_major(head_m)
-            except ValueError:
-                raise _Drop("bad_pose") from None
+        if head is not None:
+            if not is_rigid_column_major(head):
+                raise _Drop("bad_pose")
+            self._head, self._head_pose = head, None  # the Pose is built only if someone asks (head_pose)
         frames = []
         for side, (wrist_m, joints) in parsed.items():
             try:
-                pose_from_column_major(wrist_m)  # part of the protocol: a wrist that is not a rigid pose is bad data
+                # part of the protocol: a wrist that is not a rigid pose is bad data
+                if not is_rigid_column_major(wrist_m):
+                    raise ValueError("the wrist matrix is not a rigid pose")
                 frames.append(
                     hand_frame(
                         webxr_to_mediapipe(joints), side, source=self.source, source_time=source_time,  # type: ignore[arg-type]
