@@ -24,3 +24,12 @@ def machine(extra: str = "") -> str:
     tail = f", {extra}" if extra else ""
     return (f"{cpu_model()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
             f"{platform.system()} {platform.release()}, {time.strftime('%Y-%m-%d')}{load}{tail}")  # fmt: skip
+
+
+SMOKE_NOTE = ("SMOKE RUN (--smoke): tiny sizes through the same code paths, so the suite catches a benchmark that "
+              "breaks; the figures below mean nothing")  # fmt: skip
+
+
+def smoke_banner() -> None:
+    """Printed first by every ``--smoke`` run, so its figures are never mistaken for measurements."""
+    print(SMOKE_NOTE, flush=True)

@@ -1,10 +1,14 @@
 """Foundation benchmarks: scheduler overhead per tick, tick jitter at 100 Hz, `orca --help` wall time, MCAP
-write throughput.  Prints figures (no pass/fail).  Run: .venv/bin/python benchmarks/bench_pipeline.py
+write throughput.  Prints figures (no pass/fail).
+
+    .venv/bin/python benchmarks/bench_pipeline.py            # full run: about 15 s on 2 cores
+    .venv/bin/python benchmarks/bench_pipeline.py --smoke    # tiny sizes, a few seconds (the test suite runs it)
 """
 
 from __future__ import annotations
 
-import platform
+import argparse
+import os
 import statistics
 import subprocess
 import sys
@@ -12,14 +16,12 @@ import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
-
 from orca.core.hand_model import default_hand_model
 from orca.core.types import OrcaJointPositions
 from orca.pipeline.component import ComponentConfig, Inputs, RunContext, Sink, Source
 from orca.pipeline.graph import build_graph
 from orca.pipeline.scheduler import Scheduler
-from _machine import machine  # noqa: E402 - benchmarks/ is on sys.path when run as a script
+from _machine import machine, smoke_banner  # noqa: E402 - benchmarks/ is on sys.path when run as a script
 
 
 class TrivialSource(Source):
@@ -93,25 +95,29 @@ def bench_mcap(n=5000):
 
 
 def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--smoke", action="store_true", help="tiny sizes, a few seconds; figures mean nothing")
+    args = ap.parse_args()
+    if args.smoke:
+        smoke_banner()
+    ticks, rounds, jitter_s, helps, mcap_n = (300, 1, 0.2, 1, 100) if args.smoke else (20000, 5, 5.0, 7, 5000)
     ctx = RunContext(hand=default_hand_model())
     print(f"machine: {machine()}")
-    oh = bench_overhead(ctx)
+    oh = bench_overhead(ctx, ticks, rounds)
     print(f"scheduler overhead per tick (2 trivial nodes, deterministic): median {statistics.median(oh):.1f} µs "
           f"(rounds: {', '.join(f'{x:.1f}' for x in oh)}; goal ≤ 20 µs)")
     for rt in (False, True):
-        r = bench_jitter(ctx, realtime=rt)
-        print(f"tick jitter at 100 Hz for 5 s{' (pipeline.realtime=true)' if rt else ''}: p50 {r.jitter_p50_ms:.3f} ms,"
-              f" p99 {r.jitter_p99_ms:.3f} ms, overruns {r.overruns}, achieved {r.rate_hz:.2f} Hz (goal p99 ≤ 1 ms)")
-    import os
-
+        r = bench_jitter(ctx, jitter_s, realtime=rt)
+        print(f"tick jitter at 100 Hz for {jitter_s:g} s{' (pipeline.realtime=true)' if rt else ''}: "
+              f"p50 {r.jitter_p50_ms:.3f} ms, p99 {r.jitter_p99_ms:.3f} ms, overruns {r.overruns}, "
+              f"achieved {r.rate_hz:.2f} Hz (goal p99 ≤ 1 ms)")  # fmt: skip
     print(f"load average during the run: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
-    h = bench_help()
+    h = bench_help(helps)
     print(f"`orca --help` wall time: median {statistics.median(h) * 1e3:.0f} ms, min {min(h) * 1e3:.0f} ms "
           "(goal ≤ 500 ms)")
-    msgs, mbps, size = bench_mcap()
+    msgs, mbps, size = bench_mcap(mcap_n)
     print(f"MCAP write (HandFrame + joints, JSON, zstd): {msgs:,.0f} messages/s, {mbps:.1f} MB/s of JSON, "
-          f"file {size:.2f} MB for 10k messages")
-    _ = np
+          f"file {size:.2f} MB for {2 * mcap_n:,} messages")
 
 
 if __name__ == "__main__":
