@@ -5,7 +5,14 @@ mode with tracking, against IMAGE mode: detection on every frame), and the video
 Latency excludes camera and MediaPipe time by construction: it starts at the sender's timestamp of an already
 tracked frame.  The sender's stamp is mapped onto this host's clock by the minimum observed offset (what
 ``source_time`` holds); on one host the true offset is 0, so the script adds that minimum back to report the full
-sender → sink-command time.  Prints figures, never fails.  Run: .venv/bin/python benchmarks/bench_teleop.py
+sender → sink-command time.  Prints figures, never fails.
+
+    .venv/bin/python benchmarks/bench_teleop.py            # full run: about 2 min on 2 cores (with the video)
+    .venv/bin/python benchmarks/bench_teleop.py --smoke    # tiny sizes, ~15 s (the test suite runs it)
+
+The video is ``../shared/data/human_hand_video.mp4`` beside the checkout (``--video`` picks another); without it
+the MediaPipe sections are skipped.  ``--smoke`` never reads it: it writes a tiny hand-less clip instead, so the
+MediaPipe and video → pipeline code paths still run.
 """
 
 from __future__ import annotations
@@ -13,7 +20,7 @@ from __future__ import annotations
 import argparse
 import asyncio
 import os
-import platform
+import tempfile
 import threading
 import time
 from importlib import metadata
@@ -26,8 +33,7 @@ from orca.pipeline.component import ComponentConfig, Inputs, Retargeter
 from orca.pipeline.registry import register
 from orca.sinks.mock import MockSink
 from _machine import machine as _machine  # noqa: E402 - benchmarks/ is on sys.path when run as a script
-
-VIDEO = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "human_hand_video.mp4"
+from _machine import smoke_banner  # noqa: E402
 
 
 def machine() -> str:
@@ -73,6 +79,27 @@ def _pct(xs, q):
     return float(np.percentile(np.asarray(xs) * 1e3, q)) if len(xs) else float("nan")
 
 
+def default_video() -> Path | None:
+    from orca.paths import shared_data_dir
+
+    d = shared_data_dir()
+    return d / "human_hand_video.mp4" if d is not None and (d / "human_hand_video.mp4").is_file() else None
+
+
+def tiny_clip(folder: Path, frames: int = 12) -> Path:
+    """A short 320×240 clip with no hand in it: enough for the smoke run to drive MediaPipe and source=video."""
+    import cv2
+
+    path = folder / "smoke.mp4"
+    w = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"mp4v"), 30.0, (320, 240))
+    for k in range(frames):
+        img = np.full((240, 320, 3), 40 + 10 * k, np.uint8)
+        cv2.circle(img, (80 + 10 * k, 120), 30, (200, 180, 160), -1)
+        w.write(img)
+    w.release()
+    return path
+
+
 def _pipeline(overrides, duration_s):
     from orca.config import compose
     from orca.pipeline import build_pipeline
@@ -86,13 +113,14 @@ def _pipeline(overrides, duration_s):
     return p, th, box
 
 
-def bench_quest(rate_hz: float, seconds: float, stream_hz: float = 90.0, extra: tuple[str, ...] = ()) -> dict:
+def bench_quest(rate_hz: float, seconds: float, stream_hz: float = 90.0, extra: tuple[str, ...] = (),
+                slack_s: float = 2.0) -> dict:  # fmt: skip
     import aiohttp
 
     from orca.teleop.simulate import webxr_message
 
     TimedSink.latencies, TimedSink.in_pipeline = [], []
-    p, th, box = _pipeline(["source=quest", "source.port=0", f"pipeline.rate_hz={rate_hz}", *extra], seconds + 2.0)
+    p, th, box = _pipeline(["source=quest", "source.port=0", f"pipeline.rate_hz={rate_hz}", *extra], seconds + slack_s)
     src = p.nodes["source"]
     while not (hasattr(src, "server") and src.server._ready.is_set()):
         time.sleep(0.01)
@@ -119,13 +147,13 @@ def bench_quest(rate_hz: float, seconds: float, stream_hz: float = 90.0, extra: 
             "pipe99": _pct(TimedSink.in_pipeline[5:], 99)}  # fmt: skip
 
 
-def bench_grpc(seconds: float, stream_hz: float = 90.0) -> dict:
+def bench_grpc(seconds: float, stream_hz: float = 90.0, slack_s: float = 2.0) -> dict:
     from orca.teleop.landmarks import hand_frame
     from orca.teleop.link import HandStreamClient
     from orca.teleop.simulate import mediapipe_local
 
     TimedSink.latencies, TimedSink.in_pipeline = [], []
-    p, th, box = _pipeline(["source=grpc", "source.port=0", "pipeline.rate_hz=250"], seconds + 2.0)
+    p, th, box = _pipeline(["source=grpc", "source.port=0", "pipeline.rate_hz=250"], seconds + slack_s)
     src = p.nodes["source"]
     while not (hasattr(src, "server") and src.server._server is not None):
         time.sleep(0.01)
@@ -191,16 +219,48 @@ def bench_decode(n: int = 2000) -> dict[str, tuple[float, float]]:
     }
 
 
-def bench_mediapipe(rounds: int) -> dict:
+def bench_json(n: int = 2000) -> dict[str, tuple[float, float] | None]:
+    """The JSON parse alone of the same WebXR messages, µs p50/p99: stdlib ``json`` (what the decoder uses)
+    against orjson and msgspec (the ``bench`` extra; None where not installed).  Interleaved per message."""
+    import json
+
+    from orca.teleop.simulate import webxr_message
+
+    msgs = [webxr_message(i / 90, seq=i, client_wall_ms=1e12 + i) for i in range(n)]
+    parsers: dict[str, object] = {"json (stdlib)": json.JSONDecoder().decode}
+    try:
+        import orjson
+
+        parsers["orjson"] = orjson.loads
+    except ImportError:
+        parsers["orjson"] = None
+    try:
+        import msgspec
+
+        parsers["msgspec (untyped)"] = msgspec.json.Decoder().decode
+    except ImportError:
+        parsers["msgspec (untyped)"] = None
+    live = {k: v for k, v in parsers.items() if v is not None}
+    ts: dict[str, list[float]] = {k: [] for k in live}
+    for m in msgs:
+        for name, fn in live.items():
+            t0 = time.perf_counter()
+            fn(m)
+            ts[name].append(time.perf_counter() - t0)
+    return {k: ((float(np.percentile(ts[k], 50) * 1e6), float(np.percentile(ts[k], 99) * 1e6)) if k in ts else None)
+            for k in parsers}  # fmt: skip
+
+
+def bench_mediapipe(video: Path, rounds: int, max_frames: int | None = None) -> dict:
     import cv2
     import mediapipe as mp
     from mediapipe.tasks.python import BaseOptions, vision
 
     from orca.teleop.assets import resolve_model
 
-    cap = cv2.VideoCapture(str(VIDEO))
+    cap = cv2.VideoCapture(str(video))
     frames = []
-    while True:
+    while max_frames is None or len(frames) < max_frames:
         ok, f = cap.read()
         if not ok:
             break
@@ -232,25 +292,40 @@ def bench_mediapipe(rounds: int) -> dict:
     return out
 
 
-def bench_video_pipeline() -> dict:
+def bench_video_pipeline(video: Path, max_frames: int | None = None) -> dict:
     from orca.config import compose
     from orca.pipeline import build_pipeline
 
-    cfg = compose([f"source=video", f"source.path={VIDEO}", "source.realtime=false", "retargeter.type=bench_probe",
-                   "sink=mock", "pipeline.status=false", "pipeline.rate_hz=200", "pipeline.duration_s=null"])  # fmt: skip
+    cfg = compose(["source=video", f"source.path={video}", "source.realtime=false",
+                   f"source.max_frames={'null' if max_frames is None else max_frames}",
+                   "retargeter=none", "retargeter.type=bench_probe", "sink=mock", "pipeline.status=false",
+                   "pipeline.rate_hz=200", "pipeline.duration_s=null"])  # fmt: skip
     t0 = time.perf_counter()
     r = build_pipeline(cfg).run()
     wall = time.perf_counter() - t0
     s = r.node("source").extra
-    return {"frames": s["frames"], "published": s["published"], "commands": r.node("sink").extra["commands"],
-            "fps": s["frames"] / wall, "mp_p50": s["mediapipe_ms_p50"]}  # fmt: skip
+    # counters that stayed at zero are absent from the stats (no hand in the clip: nothing published)
+    return {"frames": s.get("frames", 0), "published": s.get("published", 0), "commands": r.node("sink").extra["commands"],
+            "fps": s.get("frames", 0) / wall, "mp_p50": s.get("mediapipe_ms_p50", float("nan"))}  # fmt: skip
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser()
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=10.0, help="length of each streamed run")
     ap.add_argument("--rounds", type=int, default=2, help="interleaved MediaPipe passes over the video")
+    ap.add_argument("--video", type=Path, default=None, help="the clip for the MediaPipe sections "
+                    "(default: ../shared/data/human_hand_video.mp4 beside the checkout)")  # fmt: skip
+    ap.add_argument("--smoke", action="store_true", help="tiny sizes, ~15 s, a generated clip; figures mean nothing")
     args = ap.parse_args()
+    slack, decode_n, max_frames = 2.0, 2000, None
+    tmp = tempfile.TemporaryDirectory(prefix="bench_teleop_")
+    video = args.video
+    if args.smoke:
+        smoke_banner()
+        args.seconds, args.rounds, slack, decode_n, max_frames = 0.3, 1, 0.4, 100, 8
+        video = video or tiny_clip(Path(tmp.name))
+    else:
+        video = video or default_video()
     print(f"machine: {machine()}")
     print(f"\n## Quest WebSocket 90 Hz stream → pipeline → mock sink ({args.seconds:g} s each)")
     print(f"load average before: {os.getloadavg()[0]:.2f}")
@@ -262,34 +337,41 @@ def main() -> None:
             (100, ("pipeline.realtime=true",), "100 Hz, wake on input + realtime"),
             (250, ("pipeline.wake_on_input=false",), "250 Hz, fixed ticks only")]
     for rate, extra, label in runs:
-        q = bench_quest(rate, args.seconds, extra=extra)
+        q = bench_quest(rate, args.seconds, extra=extra, slack_s=slack)
         print(f"| {label} | {q['sent']} | {q['received']:.0f} | {q['commands']:.0f} | {q['dropped']:.0f} | "
               f"{q['superseded'] + q['sched_drops']:.0f} | {q['p50']:.2f} / {q['p99']:.2f} ms | "
               f"{q['pipe50']:.2f} / {q['pipe99']:.2f} ms |")  # fmt: skip
     print("\n## Host cost per message (parse + validate + wrist frame), µs")
     print("| wire format | p50 | p99 |")
     print("|---|---|---|")
-    for name, (p50, p99) in bench_decode().items():
+    for name, (p50, p99) in bench_decode(decode_n).items():
         print(f"| {name} | {p50:.0f} | {p99:.0f} |")
-    g = bench_grpc(args.seconds)
+    print("\n## WebXR JSON: the parse alone (same messages, interleaved), µs")
+    print("| JSON decoder | p50 | p99 |")
+    print("|---|---|---|")
+    for name, r in bench_json(decode_n).items():
+        print(f"| {name} | {r[0]:.1f} | {r[1]:.1f} |" if r else f"| {name} | not installed (the bench extra) | |")
+    g = bench_grpc(args.seconds, slack_s=slack)
     print(f"\n## gRPC link 90 Hz (publisher → source=grpc → pipeline 250 Hz → mock sink, {args.seconds:g} s)")
     print(f"sent {g['sent']}, received {g['received']:.0f}, commands {g['commands']:.0f}, dropped {g['dropped']:.0f}, "
           f"latency p50 {g['p50']:.2f} ms, p99 {g['p99']:.2f} ms (in the pipeline: p50 {g['pipe50']:.2f}, "
           f"p99 {g['pipe99']:.2f} ms)")  # fmt: skip
-    if VIDEO.is_file():
-        m = bench_mediapipe(args.rounds)
-        print(f"\n## MediaPipe HandLandmarker on the 1280×720 video ({m['frames']} frames × {args.rounds}, interleaved)")
+    if video is not None and video.is_file():
+        m = bench_mediapipe(video, args.rounds, max_frames)
+        print(f"\n## MediaPipe HandLandmarker on {video.name} ({m['frames']} frames × {args.rounds}, interleaved)")
         print("| mode | ms/frame p50 | p99 | fps (1/median) | hand found |")
         print("|---|---|---|---|---|")
         for mode, label in (("video", "VIDEO, tracking (orca)"), ("image", "IMAGE, detect every frame")):
             x = m[mode]
             print(f"| {label} | {x['p50']:.2f} | {x['p99']:.2f} | {x['fps']:.1f} | {100 * x['found']:.1f} % |")
         print(f"ratio IMAGE/VIDEO median time: {m['image']['p50'] / m['video']['p50']:.2f}×")
-        v = bench_video_pipeline()
+        v = bench_video_pipeline(video, max_frames)
         print(f"\n## source=video → retargeter → mock sink, as fast as it goes: {v['fps']:.1f} frames/s "
-              f"({v['frames']:.0f} frames, {v['commands']:.0f} commands, MediaPipe p50 {v['mp_p50']:.1f} ms)")
+              f"({v['frames']:.0f} frames, {v['published']:.0f} with a hand, {v['commands']:.0f} commands, "
+              f"MediaPipe p50 {v['mp_p50']:.1f} ms)")
     else:
-        print(f"\n(no {VIDEO}: MediaPipe figures skipped)")
+        print(f"\n(no video{f' at {video}' if video else ''}: MediaPipe figures skipped; pass --video)")
+    tmp.cleanup()
 
 
 if __name__ == "__main__":
