@@ -1,7 +1,8 @@
 """Simulation throughput, side by side with the peer orca-sim (PyPI 0.1.0, ``OrcaHandRight-v0``).
 
-    PYTHONPATH=. python benchmarks/bench_sim.py            # full run (~3 min on 2 cores)
-    PYTHONPATH=. python benchmarks/bench_sim.py --quick    # fewer rounds
+    PYTHONPATH=. python benchmarks/bench_sim.py            # full run: about 3 min on 2 cores
+    PYTHONPATH=. python benchmarks/bench_sim.py --quick    # fewer rounds, about 1 min
+    PYTHONPATH=. python benchmarks/bench_sim.py --smoke    # tiny sizes, ~20 s (the test suite runs it)
 
 Measures, interleaved (ours, peer, ours, peer, ...) with medians over rounds and the median of per-round ratios:
 
@@ -31,7 +32,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 
 import numpy as np  # noqa: E402
-from _machine import machine  # noqa: E402 - benchmarks/ is on sys.path when run as a script
+from _machine import machine, smoke_banner  # noqa: E402 - benchmarks/ is on sys.path when run as a script
 
 warnings.filterwarnings("ignore")
 
@@ -97,10 +98,10 @@ def ratio(a: list[float], b: list[float]) -> float:
     return statistics.median(x / y for x, y in zip(a, b, strict=True))
 
 
-def bench_steps(rounds: int, n: int) -> list[tuple[str, float, float | None]]:
+def bench_steps(rounds: int, n: int, warmup: int = 300) -> list[tuple[str, float, float | None]]:
     ours_hand, ours_cube, peer = make_ours("OrcaHandRight-v1"), make_ours("OrcaHandRightCubeOrientation-v1"), make_peer()
     for e in (ours_hand, ours_cube, peer):  # warm-up
-        steps_per_s(e, 300)
+        steps_per_s(e, warmup)
     res = interleave({"hand": lambda: steps_per_s(ours_hand, n), "peer": lambda: steps_per_s(peer, n),
                       "cube": lambda: steps_per_s(ours_cube, n)}, rounds)  # fmt: skip
     return [
@@ -160,7 +161,7 @@ def bench_render(rounds: int, frames: int) -> list[tuple[str, float, float | Non
     ]
 
 
-def _vector_throughput(make: Callable[[], object], num: int, mode: str, n: int) -> float:
+def _vector_throughput(make: Callable[[], object], num: int, mode: str, n: int, warmup: int = 20) -> float:
     import gymnasium as gym
 
     if mode == "sync":
@@ -171,7 +172,7 @@ def _vector_throughput(make: Callable[[], object], num: int, mode: str, n: int) 
         envs.reset(seed=0)
         envs.action_space.seed(0)
         acts = [envs.action_space.sample() for _ in range(64)]
-        for k in range(20):
+        for k in range(warmup):
             envs.step(acts[k % 64])
         t = time.perf_counter()
         for k in range(n):
@@ -185,13 +186,14 @@ def _ours_hand():
     return make_ours("OrcaHandRight-v1")
 
 
-def bench_vector(n: int, rounds: int) -> list[tuple[str, int, float, float, float]]:
+def bench_vector(n: int, rounds: int, nums: tuple[int, ...] = (1, 2, 4, 8), min_steps: int = 50,
+                 warmup: int = 20) -> list[tuple[str, int, float, float, float]]:  # fmt: skip
     rows = []
     for mode in ("sync", "async"):
-        for num in (1, 2, 4, 8):
-            steps = max(50, n // num)
-            res = interleave({"ours": lambda: _vector_throughput(_ours_hand, num, mode, steps),
-                              "peer": lambda: _vector_throughput(make_peer, num, mode, steps)}, rounds)  # fmt: skip
+        for num in nums:
+            steps = max(min_steps, n // num)
+            res = interleave({"ours": lambda: _vector_throughput(_ours_hand, num, mode, steps, warmup),
+                              "peer": lambda: _vector_throughput(make_peer, num, mode, steps, warmup)}, rounds)  # fmt: skip
             rows.append((mode, num, statistics.median(res["ours"]), statistics.median(res["peer"]),
                          ratio(res["ours"], res["peer"])))  # fmt: skip
     return rows
@@ -200,25 +202,31 @@ def bench_vector(n: int, rounds: int) -> list[tuple[str, int, float, float, floa
 def main() -> None:
     parser = argparse.ArgumentParser(description="orca.sim benchmarks against orca-sim 0.1.0")
     parser.add_argument("--quick", action="store_true", help="fewer rounds and steps")
+    parser.add_argument("--smoke", action="store_true", help="tiny sizes, ~20 s; figures mean nothing")
     args = parser.parse_args()
     rounds, n = (3, 2000) if args.quick else (7, 5000)
+    warmup, frames, nums, min_steps, vec_warmup = 300, (40 if args.quick else 80), (1, 2, 4, 8), 50, 20
+    if args.smoke:
+        smoke_banner()
+        rounds, n, warmup, frames, nums, min_steps, vec_warmup = 1, 40, 5, 2, (2,), 5, 2
     print(f"machine: {machine()}")
     print(f"date: {datetime.date.today().isoformat()}; {versions()}; python {platform.python_version()}")
     print(f"rounds: {rounds} interleaved, medians; ratio = median of per-round ratios\n")
 
     print("| env steps/s (gym.make, 2 ms x 5, random 17-D targets) | steps/s | vs peer |")
     print("|---|---:|---:|")
-    for name, v, r in bench_steps(rounds, n):
+    for name, v, r in bench_steps(rounds, n, warmup):
         print(f"| {name} | {v:,.0f} | {'' if r is None else f'{r:.2f}x'} |")
 
     print("\n| rendering (step + render, EGL on CPU) | frames/s | vs peer |")
     print("|---|---:|---:|")
-    for name, v, r in bench_render(rounds, 40 if args.quick else 80):
+    for name, v, r in bench_render(rounds, frames):
         print(f"| {name} | {v:,.1f} | {'' if r is None else f'{r:.2f}x'} |")
 
     print("\n| vector env (OrcaHandRight) | envs | orca steps/s | peer steps/s | ratio |")
     print("|---|---:|---:|---:|---:|")
-    for mode, num, ours, peer, r in bench_vector(n // 2, max(2, rounds // 2)):
+    for mode, num, ours, peer, r in bench_vector(n // 2, max(1 if args.smoke else 2, rounds // 2), nums, min_steps,
+                                                 vec_warmup):  # fmt: skip
         print(f"| {mode} | {num} | {ours:,.0f} | {peer:,.0f} | {r:.2f}x |")
 
 
