@@ -10,11 +10,13 @@
   real-time factor (simulated s per wall s) makes the different step lengths comparable.
 * **sink=arm tick** — wrist IK + 10 ms of physics per pipeline tick, from the scheduler's per-node stats.
 
-Run: ``.venv/bin/python benchmarks/bench_arm.py`` (about a minute).  Prints figures; asserts nothing.
+Run: ``.venv/bin/python benchmarks/bench_arm.py`` (full run: about a minute on 2 cores); ``--smoke``: tiny sizes,
+~10 s, the figures mean nothing (the test suite runs it).  Prints figures; asserts nothing.
 """
 
 from __future__ import annotations
 
+import argparse
 import statistics
 import sys
 import time
@@ -30,11 +32,13 @@ warnings.filterwarnings("ignore")
 import orca.arm  # noqa: E402 - sets the GL backend first
 from orca.arm.ik import DLSIK, IKConfig  # noqa: E402
 from orca.arm.platforms import get_platform  # noqa: E402
-from _machine import machine  # noqa: E402 - benchmarks/ is on sys.path when run as a script
+from _machine import machine, smoke_banner  # noqa: E402 - benchmarks/ is on sys.path when run as a script
 
 TICKS = 500
 DT = 0.01
 ROUNDS = 5
+#: steps per env measurement, its warm-up, rounds; pipeline ticks of the sink measurement (``--smoke`` shrinks all)
+ENV_STEPS, ENV_WARMUP, ENV_ROUNDS, SINK_TICKS = 300, 50, 3, 600
 
 
 def trajectory(ik: DLSIK, home: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -100,8 +104,8 @@ def bench_ik() -> None:
                                ("strict", IKConfig(pos_tol=1e-5, rot_tol=1e-4), 1e-5)):
         ik = DLSIK(model, mount.flange_site, mount.joint_names, cfg, rest=mount.arm.home)
         traj = trajectory(ik, home)
-        run_ours(ik, home, traj[:50])
-        run_dm(physics, mount.flange_site, joints, qadr, home, traj[:50], dm_tol)
+        run_ours(ik, home, traj[: min(50, TICKS)])
+        run_dm(physics, mount.flange_site, joints, qadr, home, traj[: min(50, TICKS)], dm_tol)
         ours_t, dm_t, ratios, ours_e, dm_e = [], [], [], [], []
         for _ in range(ROUNDS):
             t1, e1 = run_ours(ik, home, traj)
@@ -147,10 +151,10 @@ def bench_envs() -> None:
         print(f"  (orca_sim peer unavailable: {type(e).__name__}: {e})")
     rates: dict[str, list[float]] = {k: [] for k in envs}
     for env in envs.values():
-        steps_per_s(env, 50)
-    for _ in range(3):
+        steps_per_s(env, ENV_WARMUP)
+    for _ in range(ENV_ROUNDS):
         for name, env in envs.items():
-            rates[name].append(steps_per_s(env, 300))
+            rates[name].append(steps_per_s(env, ENV_STEPS))
     print("\nEnv steps/s (random actions, 1 process)")
     print(f"  {'env':46s} {'nu':>4s} {'step ms':>8s} {'steps/s':>9s} {'real-time x':>12s}")
     for name, env in envs.items():
@@ -169,13 +173,19 @@ def bench_sink() -> None:
     for platform in ("panda", "openarm"):
         cfg = compose(["source=synthetic", "sink=arm", f"platform={platform}", "pipeline.deterministic=true",
                        "pipeline.status=false"])
-        report = build_pipeline(cfg).run(max_ticks=600)
+        report = build_pipeline(cfg).run(max_ticks=SINK_TICKS)
         node = report.node("sink")
         print(f"  sink=arm platform={platform:8s} p50 {node.p50_ms:.3f} ms  p99 {node.p99_ms:.3f} ms per tick "
               "(wrist IK + 10 ms of physics)")
 
 
 def main() -> None:
+    global TICKS, ROUNDS, ENV_STEPS, ENV_WARMUP, ENV_ROUNDS, SINK_TICKS
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--smoke", action="store_true", help="tiny sizes, ~10 s; figures mean nothing")
+    if ap.parse_args().smoke:
+        smoke_banner()
+        TICKS, ROUNDS, ENV_STEPS, ENV_WARMUP, ENV_ROUNDS, SINK_TICKS = 30, 1, 20, 5, 1, 30
     import gymnasium
     import mujoco
 
