@@ -18,8 +18,9 @@ is exact for what each driver sends; efficiency = measured rate / that limit.  D
 
 Every driver holds the hand with torque on, at its current position, so the emulator does the same work for all.
 
-Run: ``PYTHONPATH=$PWD python benchmarks/bench_motors.py [--rounds 3 --seconds 3]`` (on a shared machine,
-``nice -n -10`` in front keeps other jobs from dominating the figures).
+Run: ``PYTHONPATH=$PWD python benchmarks/bench_motors.py [--rounds 3 --seconds 3]`` (full run: about 1.5 min on
+2 cores; on a shared machine, ``nice -n -10`` in front keeps other jobs from dominating the figures).
+``--smoke``: one round, one baud rate, 0.3 s per driver, ~10 s; the figures mean nothing (the test suite runs it).
 """
 
 from __future__ import annotations
@@ -86,9 +87,12 @@ def _stops_calibration(port: str, baud: int, path: str) -> None:
     data.save(path)
 
 
+WARMUP = 20  # loops before timing starts (the emulator counts their bytes too)
+
+
 def _loop(tick, seconds: float) -> list[float]:  # noqa: ANN001
     """Run ``tick`` for ``seconds`` after a short warm-up; the duration of every call."""
-    for _ in range(20):
+    for _ in range(WARMUP):
         tick()
     laps = []
     end = time.perf_counter() + seconds
@@ -166,7 +170,7 @@ def measure(name: str, baud: int, seconds: float) -> dict:
     finally:
         stats = emu.finish()
     per = stats["bytes_by_instruction"]
-    loops = len(laps) + 20  # with the warm-up, which the emulator counted too
+    loops = len(laps) + WARMUP  # with the warm-up, which the emulator counted too
     loop_bytes = sum(sum(v) for k, v in per.items() if int(k) in LOOP_INSTRUCTIONS) / loops
     limit_hz = baud / (10 * loop_bytes)
     rate = len(laps) / laps.sum()
@@ -182,7 +186,14 @@ def main() -> None:
     ap.add_argument("--bauds", default="1000000,3000000")
     ap.add_argument("--drivers", default=",".join(DRIVERS))
     ap.add_argument("--plot", default="", help="also save a bar chart here (e.g. docs/img/hardware_loop_rate.png)")
+    ap.add_argument("--smoke", action="store_true", help="1 round, 1 Mbaud, 0.3 s per driver; figures mean nothing")
     args = ap.parse_args()
+    if args.smoke:
+        sys.path.insert(0, str(Path(__file__).resolve().parent))
+        from _machine import smoke_banner
+
+        smoke_banner()
+        args.rounds, args.seconds, args.bauds = 1, 0.3, "1000000"
     bauds = [int(b) for b in args.bauds.split(",")]
     drivers = args.drivers.split(",")
     results: dict[tuple[int, str], list[dict]] = {}
@@ -202,7 +213,7 @@ def main() -> None:
     print(f"machine: {cpu}, {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}; "
           f"{platform.python_version()}; orca_core {getattr(orca_core, '__version__', '0.12.0')}; "
           f"{datetime.date.today().isoformat()}")  # fmt: skip
-    print(f"{args.rounds} interleaved rounds of {args.seconds:.0f} s per driver and baud rate; medians")
+    print(f"{args.rounds} interleaved rounds of {args.seconds:g} s per driver and baud rate; medians")
     print()
     print("| baud | driver | bytes/loop | wire-time limit | loop rate | of limit | p50 / p99 loop | "
           "rate at p50 (of limit) | vs orca_core |")
