@@ -1,6 +1,8 @@
 """Recording overhead: can orca record 30 fps with two 224x224 cameras on 2 cores without falling behind?
 
-Three measurements, printed as tables (python benchmarks/bench_record.py [--quick]):
+Three measurements, printed as tables (python benchmarks/bench_record.py [--quick]; full run: about 4 min on 2
+cores, --quick about 1.5 min; --smoke: 15 frames and 0.5 s episodes, ~40 s, the figures mean nothing; the test
+suite runs it):
 
 1. **Per-frame cost, orca's recorder vs lerobot's own writer, interleaved.**  The same 90 rendered sim frames
    (top + wrist, 224x224, a hand moving over the cube) are written as one 3 s episode per round, A B A B:
@@ -34,7 +36,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _machine import cpu_model  # noqa: E402 - benchmarks/ on sys.path
+from _machine import cpu_model, smoke_banner  # noqa: E402 - benchmarks/ on sys.path
 
 
 def render_frames(n: int) -> list[tuple]:
@@ -192,9 +194,14 @@ def main() -> None:
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--seconds", type=float, default=5.0, help="episode length of the real-time runs")
     ap.add_argument("--quick", action="store_true", help="1 round, 2 s episodes")
+    ap.add_argument("--smoke", action="store_true", help="1 round, 15 frames, 0.5 s episodes; figures mean nothing")
     args = ap.parse_args()
+    n_frames, n_warm = 93, 12
     if args.quick:
         args.rounds, args.seconds = 1, 2.0
+    if args.smoke:
+        smoke_banner()
+        args.rounds, args.seconds, n_frames, n_warm = 1, 0.5, 15, 0  # no warm-up: nothing is timed for real
     logging.getLogger("lerobot.utils.import_utils").setLevel(logging.ERROR)
     logging.getLogger().setLevel(logging.WARNING)
     import lerobot
@@ -204,18 +211,18 @@ def main() -> None:
           f"{platform.python_version()}  lerobot {lerobot.__version__}  mujoco {mujoco.__version__}")  # fmt: skip
     tmp = Path(tempfile.mkdtemp(prefix="bench_record_"))
     try:
-        frames, ctx = render_frames(93)
-        # warm-up (imports, encoder start)
-        bench_orca(frames[:12], ctx, tmp / "warm_a")
-        bench_lerobot(frames[:12], ctx, tmp / "warm_b")
+        frames, ctx = render_frames(n_frames)
+        if n_warm:  # warm-up (imports, encoder start)
+            bench_orca(frames[:n_warm], ctx, tmp / "warm_a")
+            bench_lerobot(frames[:n_warm], ctx, tmp / "warm_b")
         a, b = [], []
         for r in range(args.rounds):
             a.append(bench_orca(frames, ctx, tmp / f"a{r}"))
             b.append(bench_lerobot(frames, ctx, tmp / f"b{r}"))
         med = lambda rows, k: statistics.median(x[k] for x in rows)  # noqa: E731
         ratio = lambda k: statistics.median(x[k] / y[k] for x, y in zip(a, b, strict=True))  # noqa: E731
-        print("\n## 1. per frame, 2 cameras 224x224 (90-frame episodes, median of", args.rounds, "rounds)")
-        print("| writer | loop p50 ms | loop p99 ms | save s (90 frames) | frames |")
+        print(f"\n## 1. per frame, 2 cameras 224x224 ({n_frames - 3}-frame episodes, median of", args.rounds, "rounds)")
+        print(f"| writer | loop p50 ms | loop p99 ms | save s ({n_frames - 3} frames) | frames |")
         print("|---|---|---|---|---|")
         print(f"| orca recorder=lerobot (3 taps/tick) | {1e3 * med(a, 'p50'):.2f} | {1e3 * med(a, 'p99'):.2f} | "
               f"{med(a, 'save'):.2f} | {a[0]['frames']} |")  # fmt: skip
@@ -246,15 +253,16 @@ def main() -> None:
                   f"{m('tick_p99'):.1f} | {m('sink_p99'):.1f} | {m('rec_p99'):.1f} |")  # fmt: skip
         print("(the recorder's p99 includes the one tick that encodes and commits the episode)")
 
-        print("\n## 3. encoding at save (90 frames = 3 s, 2 cameras)")
+        print(f"\n## 3. encoding at save ({n_frames - 3} frames = {(n_frames - 3) / 30:g} s, 2 cameras)")
         print("| codec | save s | s per episode-second |")
         print("|---|---|---|")
         for codec in ("libsvtav1", "h264"):
             s = statistics.median(bench_orca(frames, ctx, tmp / f"c{codec}{r}", vcodec=codec)["save"] for r in range(args.rounds))
-            print(f"| {codec} | {s:.2f} | {s / 3:.2f} |")
+            print(f"| {codec} | {s:.2f} | {s / ((n_frames - 3) / 30):.2f} |")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    print(f"\nreproduce: PYTHONPATH=. python benchmarks/bench_record.py --rounds {args.rounds} --seconds {args.seconds:g}")
+    print(f"\nreproduce: PYTHONPATH=. python benchmarks/bench_record.py "
+          + ("--smoke" if args.smoke else f"--rounds {args.rounds} --seconds {args.seconds:g}"))
 
 
 if __name__ == "__main__":
