@@ -1,6 +1,11 @@
 """Retargeting benchmark: orca's ``keyvector`` retargeter against dex-retargeting 0.5.0, side by side.
 
     PYTHONPATH=. python benchmarks/bench_retarget.py [--rounds 3] [--figures] [--out benchmarks/results_retarget.md]
+    PYTHONPATH=. python benchmarks/bench_retarget.py --smoke   # tiny sizes, ~20 s (the test suite runs it)
+
+Full run: about 4 min on 2 cores (3 rounds).  Without the real frames (a clone with no ../shared/data beside it,
+and no ``--data``) it runs the synthetic programme alone and says so.  ``--smoke`` never reads the real frames:
+every 6th frame of the synthetic programme stands in for them, one round; the figures mean nothing.
 
 Input: the 621 real MediaPipe frames of ../shared/data (a right hand, recorded by dex-retargeting's authors), and
 the synthetic source's scripted programme (thumb pinching each fingertip, so ring/pinky reachability is tested
@@ -45,7 +50,7 @@ from orca.core.joints import JOINT_NAMES  # noqa: E402
 from orca.retarget import Retargeter  # noqa: E402
 from orca.retarget import metrics as M  # noqa: E402
 from orca.retarget.normalise import normalise_landmarks  # noqa: E402
-from _machine import machine  # noqa: E402 - benchmarks/ is on sys.path when run as a script
+from _machine import machine, smoke_banner  # noqa: E402 - benchmarks/ is on sys.path when run as a script
 
 CAL = 15  # frames our retargeter spends calibrating; excluded from every method's figures
 DT = 1.0 / 30.0
@@ -78,13 +83,18 @@ def _pin_one_core() -> str:
         return "not pinned"
 
 
-def load_real() -> np.ndarray:
+def load_real(path: Path | None = None) -> np.ndarray | None:
+    """The real frames (``path``, else ../shared/data/human_hand_right_landmarks.npz); None when absent."""
     from orca.paths import shared_data_dir
 
-    d = shared_data_dir()
-    if d is None:
-        raise SystemExit("../shared/data is missing: the benchmark needs human_hand_right_landmarks.npz")
-    return np.load(d / "human_hand_right_landmarks.npz")["landmarks"]
+    if path is not None and not path.is_file():
+        raise SystemExit(f"--data {path}: no such file (an .npz with 'landmarks', (N, 21, 3))")
+    if path is None:
+        d = shared_data_dir()
+        path = d / "human_hand_right_landmarks.npz" if d is not None else None
+    if path is None or not path.is_file():
+        return None
+    return np.load(path)["landmarks"]
 
 
 def load_synthetic() -> tuple[np.ndarray, list[str]]:
@@ -388,7 +398,13 @@ def main() -> None:
     ap.add_argument("--figures", action="store_true", help="write docs/img/retarget_*.png")
     ap.add_argument("--out", type=Path, default=None, help="also write the report (markdown) here")
     ap.add_argument("--no-solvers", action="store_true", help="skip the scipy solver rows")
+    ap.add_argument("--data", type=Path, default=None, help="the real frames (.npz with 'landmarks', (N, 21, 3)); "
+                    "default ../shared/data/human_hand_right_landmarks.npz beside the checkout")  # fmt: skip
+    ap.add_argument("--smoke", action="store_true", help="tiny sizes, ~20 s, synthetic frames; figures mean nothing")
     args = ap.parse_args()
+    if args.smoke:
+        smoke_banner()
+        args.rounds = 1
 
     pinned = _pin_one_core()
     import torch
@@ -401,8 +417,16 @@ def main() -> None:
     except ImportError:  # pragma: no cover
         pass
 
-    real = load_real()
     synth, synth_labels = load_synthetic()
+    real_name = "real"
+    if args.smoke:
+        real, real_name = synth[::6], "synthetic stand-in (--smoke)"
+        synth, synth_labels = synth[::6], synth_labels[::6]
+    else:
+        real = load_real(args.data)
+        if real is None:
+            print("(no real frames: pass --data or put ../shared/data beside the checkout; synthetic programme only)",
+                  file=sys.stderr)  # fmt: skip
     probe = Retargeter.from_config("right")
     wrist = float(probe.neutral[0])
     rot = _root_rotation(probe, wrist)
@@ -418,9 +442,13 @@ def main() -> None:
               "- load average: (filled in at the end)",
               f"- versions: {_versions()}",
               f"- command: `PYTHONPATH=. python benchmarks/bench_retarget.py --rounds {args.rounds}"
-              f"{' --figures' if args.figures else ''}`", ""]  # fmt: skip
+              f"{' --figures' if args.figures else ''}{' --smoke' if args.smoke else ''}`", ""]  # fmt: skip
+    if real is None:
+        report += ["**No real frames on this machine: the synthetic programme only.**", ""]
     figs_in = {}
     for label, frames in (("real", real), ("synthetic", synth)):
+        if frames is None:
+            continue
         scale = scale_of(frames)
         methods = [Ours("orca"), Ours("orca (no filter)", one_euro={"enabled": False})]
         if label == "real" and not args.no_solvers:
@@ -432,7 +460,7 @@ def main() -> None:
         mets = metrics_of(probe, outputs, frames)
         figs_in[label] = outputs
         if label == "real":
-            report += [f"## {len(frames)} real frames (peers' scaling factor {scale:.3f})", "",
+            report += [f"## {len(frames)} {real_name} frames (peers' scaling factor {scale:.3f})", "",
                        fmt_table(timing, mets, evals, "orca", ["dex vector", "dex DexPilot"]), "",
                        "Pinch success: frames where the robot's thumb tip is within 15 mm of the fingertip, among "
                        "the frames where the human's is (– = the human never comes that close); false pinches: "
@@ -442,14 +470,15 @@ def main() -> None:
             report += [f"## Synthetic programme ({len(frames)} frames, thumb pinching each fingertip, scale {scale:.3f})",
                        "", fmt_table(timing, mets, evals, "orca", ["dex vector", "dex DexPilot"]), "",
                        success_table(mets, "synthetic"), ""]  # fmt: skip
-    alone = time_alone(real, args.rounds)
+    alone_frames, alone_name = (real, real_name) if real is not None else (synth, "synthetic")
+    alone = time_alone(alone_frames, args.rounds)
     report += ["## orca alone", "",
-               "The shipped retargeter on the real frames with nothing interleaved (the peers' torch and pinocchio "
+               f"The shipped retargeter on the {alone_name} frames with nothing interleaved (the peers' torch and pinocchio "
                "calls evict its caches in the side-by-side run), same core, after calibration: "
                f"CPU p50 {alone['cpu']['p50_ms']:.3f} ms, p99 {alone['cpu']['p99_ms']:.3f} ms; "
                f"wall p50 {alone['wall']['p50_ms']:.3f} ms, p99 {alone['wall']['p99_ms']:.3f} ms "
-               f"({args.rounds} rounds × {len(real) - CAL} frames).", ""]  # fmt: skip
-    reach = reachability(probe)
+               f"({args.rounds} rounds × {len(alone_frames) - CAL} frames).", ""]  # fmt: skip
+    reach = reachability(probe, starts=2 if args.smoke else 12)
     report += ["## Reachability", "",
                "Smallest thumb-tip ↔ fingertip distance the Orcahand's kinematics allow inside the range of motion "
                "(collisions not modelled): " + ", ".join(f"{f} {d:.1f} mm" for f, d in reach.items()), ""]  # fmt: skip
@@ -457,7 +486,9 @@ def main() -> None:
                  "cores shared with other work: wall times include waiting for the CPU, thread CPU time does not")
     text = "\n".join(report)
     print(text)
-    if args.figures:
+    if args.figures and real is None:
+        print("\nfigures: skipped (they show the real frames, and there are none)")
+    elif args.figures:
         paths = figures(probe, real, figs_in["real"], scale_of(real), ROOT / "docs" / "img",
                         synth=(synth, synth_labels, figs_in["synthetic"]))  # fmt: skip
         print("\nfigures: " + ", ".join(str(p.relative_to(ROOT)) for p in paths))
