@@ -10,7 +10,7 @@
   real-time factor (simulated s per wall s) makes the different step lengths comparable.
 * **sink=arm tick** — wrist IK + 10 ms of physics per pipeline tick, from the scheduler's per-node stats.
 
-Run: ``.venv/bin/python benchmarks/bench_arm.py`` (full run: about a minute on 2 cores); ``--smoke``: tiny sizes,
+Run: ``.venv/bin/python benchmarks/bench_arm.py`` (full run: about 1 min on 2 cores); ``--smoke``: tiny sizes,
 ~10 s, the figures mean nothing (the test suite runs it).  Prints figures; asserts nothing.
 """
 

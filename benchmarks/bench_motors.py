@@ -20,7 +20,7 @@ Every driver holds the hand with torque on, at its current position, so the emul
 
 Run: ``PYTHONPATH=$PWD python benchmarks/bench_motors.py [--rounds 3 --seconds 3]`` (full run: about 1.5 min on
 2 cores; on a shared machine, ``nice -n -10`` in front keeps other jobs from dominating the figures).
-``--smoke``: one round, one baud rate, 0.3 s per driver, ~10 s; the figures mean nothing (the test suite runs it).
+``--smoke``: one round, one baud rate, 0.2 s per driver, ~10 s; the figures mean nothing (the test suite runs it).
 """
 
 from __future__ import annotations
@@ -186,14 +186,14 @@ def main() -> None:
     ap.add_argument("--bauds", default="1000000,3000000")
     ap.add_argument("--drivers", default=",".join(DRIVERS))
     ap.add_argument("--plot", default="", help="also save a bar chart here (e.g. docs/img/hardware_loop_rate.png)")
-    ap.add_argument("--smoke", action="store_true", help="1 round, 1 Mbaud, 0.3 s per driver; figures mean nothing")
+    ap.add_argument("--smoke", action="store_true", help="1 round, 1 Mbaud, 0.2 s per driver; figures mean nothing")
     args = ap.parse_args()
     if args.smoke:
         sys.path.insert(0, str(Path(__file__).resolve().parent))
         from _machine import smoke_banner
 
         smoke_banner()
-        args.rounds, args.seconds, args.bauds = 1, 0.3, "1000000"
+        args.rounds, args.seconds, args.bauds = 1, 0.2, "1000000"
     bauds = [int(b) for b in args.bauds.split(",")]
     drivers = args.drivers.split(",")
     results: dict[tuple[int, str], list[dict]] = {}

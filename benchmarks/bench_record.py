@@ -1,6 +1,6 @@
 """Recording overhead: can orca record 30 fps with two 224x224 cameras on 2 cores without falling behind?
 
-Three measurements, printed as tables (python benchmarks/bench_record.py [--quick]; full run: about 4 min on 2
+Three measurements, printed as tables (python benchmarks/bench_record.py [--quick]; full run: about 5 min on 2
 cores, --quick about 1.5 min; --smoke: 15 frames and 0.5 s episodes, ~40 s, the figures mean nothing; the test
 suite runs it):
 

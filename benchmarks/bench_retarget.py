@@ -5,7 +5,7 @@
 
 Full run: about 4 min on 2 cores (3 rounds).  Without the real frames (a clone with no ../shared/data beside it,
 and no ``--data``) it runs the synthetic programme alone and says so.  ``--smoke`` never reads the real frames:
-every 6th frame of the synthetic programme stands in for them, one round; the figures mean nothing.
+every 10th frame of the synthetic programme stands in for them, one round; the figures mean nothing.
 
 Input: the 621 real MediaPipe frames of ../shared/data (a right hand, recorded by dex-retargeting's authors), and
 the synthetic source's scripted programme (thumb pinching each fingertip, so ring/pinky reachability is tested
@@ -420,8 +420,8 @@ def main() -> None:
     synth, synth_labels = load_synthetic()
     real_name = "real"
     if args.smoke:
-        real, real_name = synth[::6], "synthetic stand-in (--smoke)"
-        synth, synth_labels = synth[::6], synth_labels[::6]
+        real, real_name = synth[::10], "synthetic stand-in (--smoke)"
+        synth, synth_labels = synth[::10], synth_labels[::10]
     else:
         real = load_real(args.data)
         if real is None:

@@ -208,7 +208,7 @@ def main() -> None:
     warmup, frames, nums, min_steps, vec_warmup = 300, (40 if args.quick else 80), (1, 2, 4, 8), 50, 20
     if args.smoke:
         smoke_banner()
-        rounds, n, warmup, frames, nums, min_steps, vec_warmup = 1, 40, 5, 2, (2,), 5, 2
+        rounds, n, warmup, frames, nums, min_steps, vec_warmup = 1, 40, 5, 2, (1,), 5, 2
     print(f"machine: {machine()}")
     print(f"date: {datetime.date.today().isoformat()}; {versions()}; python {platform.python_version()}")
     print(f"rounds: {rounds} interleaved, medians; ratio = median of per-round ratios\n")
