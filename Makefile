@@ -14,5 +14,8 @@ test:
 	@bash scripts/setup.sh --test
 	$(VENV)/bin/python -m pytest -q
 
+# make bench: every benchmarks/bench_*.py, on to the end; fails at the end naming the ones that failed.
+# make bench BENCH_ARGS=--smoke: each in its smoke mode (tiny sizes, ~1.5 min; figures mean nothing).
+BENCH_ARGS ?=
 bench: setup
-	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(VENV)/bin/python $$b || exit 1; done
+	@PYTHON=$(VENV)/bin/python bash scripts/bench.sh $(BENCH_ARGS)
