@@ -203,7 +203,7 @@ def bench_decode(n: int = 2000) -> dict[str, tuple[float, float]]:
     msgs = [webxr_message(i / 90, seq=i, client_wall_ms=1e12 + i) for i in range(n)]
     hts = HTSParser(Counters())
     wrist, lms = hts_lines(0.3).split("\n")
-    manus = ManusSource(ManusSource.Config(), RunContext(hand=default_hand_model()))
+    manus = ManusSource(ManusSource.Config(max_age_s=1e9), RunContext(hand=default_hand_model()))  # frames made up front
     manus.counters, manus._last_seq = Counters(), {}
     from orca.teleop.webxr import ClockMap
 
