@@ -473,7 +473,8 @@ def main() -> None:
     alone_frames, alone_name = (real, real_name) if real is not None else (synth, "synthetic")
     alone = time_alone(alone_frames, args.rounds)
     report += ["## orca alone", "",
-               f"The shipped retargeter on the {alone_name} frames with nothing interleaved (the peers' torch and pinocchio "
+               f"The shipped retargeter on the {alone_name} frames with nothing interleaved (the peers' torch and "
+               "pinocchio "
                "calls evict its caches in the side-by-side run), same core, after calibration: "
                f"CPU p50 {alone['cpu']['p50_ms']:.3f} ms, p99 {alone['cpu']['p99_ms']:.3f} ms; "
                f"wall p50 {alone['wall']['p50_ms']:.3f} ms, p99 {alone['wall']['p99_ms']:.3f} ms "

@@ -193,7 +193,8 @@ def bench_vector(n: int, rounds: int, nums: tuple[int, ...] = (1, 2, 4, 8), min_
         for num in nums:
             steps = max(min_steps, n // num)
             res = interleave({"ours": lambda: _vector_throughput(_ours_hand, num, mode, steps, warmup),
-                              "peer": lambda: _vector_throughput(make_peer, num, mode, steps, warmup)}, rounds)  # fmt: skip
+                              "peer": lambda: _vector_throughput(make_peer, num, mode, steps, warmup)},
+                             rounds)  # fmt: skip
             rows.append((mode, num, statistics.median(res["ours"]), statistics.median(res["peer"]),
                          ratio(res["ours"], res["peer"])))  # fmt: skip
     return rows

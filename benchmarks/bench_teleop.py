@@ -203,7 +203,8 @@ def bench_decode(n: int = 2000) -> dict[str, tuple[float, float]]:
     msgs = [webxr_message(i / 90, seq=i, client_wall_ms=1e12 + i) for i in range(n)]
     hts = HTSParser(Counters())
     wrist, lms = hts_lines(0.3).split("\n")
-    manus = ManusSource(ManusSource.Config(max_age_s=1e9), RunContext(hand=default_hand_model()))  # frames made up front
+    # the frames are made up front: no age limit, or the later ones would count as stale
+    manus = ManusSource(ManusSource.Config(max_age_s=1e9), RunContext(hand=default_hand_model()))
     manus.counters, manus._last_seq = Counters(), {}
     from orca.teleop.webxr import ClockMap
 
@@ -305,8 +306,8 @@ def bench_video_pipeline(video: Path, max_frames: int | None = None) -> dict:
     wall = time.perf_counter() - t0
     s = r.node("source").extra
     # counters that stayed at zero are absent from the stats (no hand in the clip: nothing published)
-    return {"frames": s.get("frames", 0), "published": s.get("published", 0), "commands": r.node("sink").extra["commands"],
-            "fps": s.get("frames", 0) / wall, "mp_p50": s.get("mediapipe_ms_p50", float("nan"))}  # fmt: skip
+    return {"frames": s.get("frames", 0), "published": s.get("published", 0),
+            "commands": r.node("sink").extra["commands"], "fps": s.get("frames", 0) / wall, "mp_p50": s.get("mediapipe_ms_p50", float("nan"))}  # fmt: skip
 
 
 def main() -> None:

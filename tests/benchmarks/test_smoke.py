@@ -52,5 +52,6 @@ def test_benchmark_runs_in_smoke_mode(script: Path, tmp_path: Path):
 @pytest.mark.parametrize("script", SCRIPTS, ids=[p.stem for p in SCRIPTS])
 def test_benchmark_says_how_long_its_full_run_takes(script: Path):
     doc = " ".join((ast.get_docstring(ast.parse(script.read_text())) or "").split())
-    assert re.search(r"full run: about [\d.]+ (s|min)", doc, re.IGNORECASE), f"{script.name}: say 'full run: about N min'"
+    found = re.search(r"full run: about [\d.]+ (s|min)", doc, re.IGNORECASE)
+    assert found, f"{script.name}: say at its top how long it takes ('full run: about N min')"
     assert "--smoke" in doc, f"{script.name}: its docstring should say what --smoke does"
