@@ -100,27 +100,45 @@ def tiny_clip(folder: Path, frames: int = 12) -> Path:
     return path
 
 
-def _pipeline(overrides, duration_s):
+def _pipeline(overrides):
+    """The pipeline, running in a thread until the returned ``finish()``: the sender decides when a run ends (a fixed
+    duration could run out before the sender had finished on a starved machine, and the sender then failed)."""
     from orca.config import compose
-    from orca.pipeline import build_pipeline
+    from orca.pipeline import Scheduler, build_pipeline
 
     cfg = compose([*overrides, "retargeter=none", "retargeter.type=bench_probe", "sink=mock", "sink.type=bench_mock",
                    "pipeline.status=false"])  # fmt: skip
     p = build_pipeline(cfg)
+    sched = Scheduler(p.graph, p.rate_hz, deterministic=p.deterministic, clock=p.context.clock, realtime=p.realtime,
+                      wake_on_input=p.wake_on_input)  # what Pipeline.run builds, kept to stop it  # fmt: skip
     box: dict = {}
-    th = threading.Thread(target=lambda: box.setdefault("report", p.run(duration_s=duration_s)), daemon=True)
+
+    def target() -> None:
+        try:
+            box["report"] = sched.run(duration_s=600.0)
+        except BaseException as e:  # noqa: BLE001 - re-raised by finish()
+            box["error"] = e
+
+    th = threading.Thread(target=target, daemon=True)
     th.start()
-    return p, th, box
+
+    def finish():
+        sched.request_stop("the sender finished")
+        th.join()
+        if "error" in box:
+            raise box["error"]
+        return box["report"]
+
+    return p, finish
 
 
-def bench_quest(rate_hz: float, seconds: float, stream_hz: float = 90.0, extra: tuple[str, ...] = (),
-                slack_s: float = 2.0) -> dict:  # fmt: skip
+def bench_quest(rate_hz: float, seconds: float, stream_hz: float = 90.0, extra: tuple[str, ...] = ()) -> dict:
     import aiohttp
 
     from orca.teleop.simulate import webxr_message
 
     TimedSink.latencies, TimedSink.in_pipeline = [], []
-    p, th, box = _pipeline(["source=quest", "source.port=0", f"pipeline.rate_hz={rate_hz}", *extra], seconds + slack_s)
+    p, finish = _pipeline(["source=quest", "source.port=0", f"pipeline.rate_hz={rate_hz}", *extra])
     src = p.nodes["source"]
     while not (hasattr(src, "server") and src.server._ready.is_set()):
         time.sleep(0.01)
@@ -137,8 +155,7 @@ def bench_quest(rate_hz: float, seconds: float, stream_hz: float = 90.0, extra: 
             await asyncio.sleep(0.3)
 
     asyncio.run(client())
-    th.join()
-    r = box["report"]
+    r = finish()
     s = r.node("source").extra
     lat = np.asarray(TimedSink.latencies[5:]) + s.get("clock_offset_ms", 0.0) / 1e3
     return {"sent": n, "received": s.get("frames", 0), "commands": r.node("sink").extra["commands"],
@@ -147,13 +164,13 @@ def bench_quest(rate_hz: float, seconds: float, stream_hz: float = 90.0, extra: 
             "pipe99": _pct(TimedSink.in_pipeline[5:], 99)}  # fmt: skip
 
 
-def bench_grpc(seconds: float, stream_hz: float = 90.0, slack_s: float = 2.0) -> dict:
+def bench_grpc(seconds: float, stream_hz: float = 90.0) -> dict:
     from orca.teleop.landmarks import hand_frame
     from orca.teleop.link import HandStreamClient
     from orca.teleop.simulate import mediapipe_local
 
     TimedSink.latencies, TimedSink.in_pipeline = [], []
-    p, th, box = _pipeline(["source=grpc", "source.port=0", "pipeline.rate_hz=250"], seconds + slack_s)
+    p, finish = _pipeline(["source=grpc", "source.port=0", "pipeline.rate_hz=250"])
     src = p.nodes["source"]
     while not (hasattr(src, "server") and src.server._server is not None):
         time.sleep(0.01)
@@ -170,8 +187,7 @@ def bench_grpc(seconds: float, stream_hz: float = 90.0, slack_s: float = 2.0) ->
                                   source_time=time.time(), receive_time=0.0))  # fmt: skip
     time.sleep(0.3)
     client.stop()
-    th.join()
-    r = box["report"]
+    r = finish()
     s = r.node("source").extra
     lat = np.asarray(TimedSink.latencies[5:]) + s.get("clock_offset_ms", 0.0) / 1e3
     return {"sent": n, "received": s.get("frames", 0), "commands": r.node("sink").extra["commands"],
@@ -318,12 +334,12 @@ def main() -> None:
                     "(default: ../shared/data/human_hand_video.mp4 beside the checkout)")  # fmt: skip
     ap.add_argument("--smoke", action="store_true", help="tiny sizes, ~15 s, a generated clip; figures mean nothing")
     args = ap.parse_args()
-    slack, decode_n, max_frames = 2.0, 2000, None
+    decode_n, max_frames = 2000, None
     tmp = tempfile.TemporaryDirectory(prefix="bench_teleop_")
     video = args.video
     if args.smoke:
         smoke_banner()
-        args.seconds, args.rounds, slack, decode_n, max_frames = 0.3, 1, 0.4, 100, 8
+        args.seconds, args.rounds, decode_n, max_frames = 0.3, 1, 100, 8
         video = video or tiny_clip(Path(tmp.name))
     else:
         video = video or default_video()
@@ -338,7 +354,7 @@ def main() -> None:
             (100, ("pipeline.realtime=true",), "100 Hz, wake on input + realtime"),
             (250, ("pipeline.wake_on_input=false",), "250 Hz, fixed ticks only")]
     for rate, extra, label in runs:
-        q = bench_quest(rate, args.seconds, extra=extra, slack_s=slack)
+        q = bench_quest(rate, args.seconds, extra=extra)
         print(f"| {label} | {q['sent']} | {q['received']:.0f} | {q['commands']:.0f} | {q['dropped']:.0f} | "
               f"{q['superseded'] + q['sched_drops']:.0f} | {q['p50']:.2f} / {q['p99']:.2f} ms | "
               f"{q['pipe50']:.2f} / {q['pipe99']:.2f} ms |")  # fmt: skip
@@ -352,7 +368,7 @@ def main() -> None:
     print("|---|---|---|")
     for name, r in bench_json(decode_n).items():
         print(f"| {name} | {r[0]:.1f} | {r[1]:.1f} |" if r else f"| {name} | not installed (the bench extra) | |")
-    g = bench_grpc(args.seconds, slack_s=slack)
+    g = bench_grpc(args.seconds)
     print(f"\n## gRPC link 90 Hz (publisher → source=grpc → pipeline 250 Hz → mock sink, {args.seconds:g} s)")
     print(f"sent {g['sent']}, received {g['received']:.0f}, commands {g['commands']:.0f}, dropped {g['dropped']:.0f}, "
           f"latency p50 {g['p50']:.2f} ms, p99 {g['p99']:.2f} ms (in the pipeline: p50 {g['pipe50']:.2f}, "
