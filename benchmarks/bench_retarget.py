@@ -3,11 +3,11 @@
     PYTHONPATH=. python benchmarks/bench_retarget.py [--rounds 3] [--figures] [--out benchmarks/results_retarget.md]
     PYTHONPATH=. python benchmarks/bench_retarget.py --smoke   # tiny sizes, ~20 s (the test suite runs it)
 
-Full run: about 4 min on 2 cores (3 rounds).  Without the real frames (a clone with no ../shared/data beside it,
+Full run: about 4 min on 2 cores (3 rounds).  Without the real frames (no tests/data in the checkout,
 and no ``--data``) it runs the synthetic programme alone and says so.  ``--smoke`` never reads the real frames:
 every 10th frame of the synthetic programme stands in for them, one round; the figures mean nothing.
 
-Input: the 621 real MediaPipe frames of ../shared/data (a right hand, recorded by dex-retargeting's authors), and
+Input: the 621 real MediaPipe frames of tests/data (a right hand, recorded by dex-retargeting's authors), and
 the synthetic source's scripted programme (thumb pinching each fingertip, so ring/pinky reachability is tested
 where the human tips really meet).  Every method sees the same frames, in the same wrist frame:
 
@@ -83,15 +83,16 @@ def _pin_one_core() -> str:
         return "not pinned"
 
 
-def load_real(path: Path | None = None) -> np.ndarray | None:
-    """The real frames (``path``, else ../shared/data/human_hand_right_landmarks.npz); None when absent."""
-    from orca.paths import shared_data_dir
+#: the real frames, shipped with the tests (MIT, tests/data/README.md)
+REAL_FRAMES = Path(__file__).resolve().parents[1] / "tests" / "data" / "human_hand_right_landmarks.npz"
 
+
+def load_real(path: Path | None = None) -> np.ndarray | None:
+    """The real frames (``path``, else tests/data/human_hand_right_landmarks.npz); None when absent."""
     if path is not None and not path.is_file():
         raise SystemExit(f"--data {path}: no such file (an .npz with 'landmarks', (N, 21, 3))")
     if path is None:
-        d = shared_data_dir()
-        path = d / "human_hand_right_landmarks.npz" if d is not None else None
+        path = REAL_FRAMES
     if path is None or not path.is_file():
         return None
     return np.load(path)["landmarks"]
@@ -399,7 +400,7 @@ def main() -> None:
     ap.add_argument("--out", type=Path, default=None, help="also write the report (markdown) here")
     ap.add_argument("--no-solvers", action="store_true", help="skip the scipy solver rows")
     ap.add_argument("--data", type=Path, default=None, help="the real frames (.npz with 'landmarks', (N, 21, 3)); "
-                    "default ../shared/data/human_hand_right_landmarks.npz beside the checkout")  # fmt: skip
+                    "default tests/data/human_hand_right_landmarks.npz")  # fmt: skip
     ap.add_argument("--smoke", action="store_true", help="tiny sizes, ~20 s, synthetic frames; figures mean nothing")
     args = ap.parse_args()
     if args.smoke:
@@ -425,7 +426,7 @@ def main() -> None:
     else:
         real = load_real(args.data)
         if real is None:
-            print("(no real frames: pass --data or put ../shared/data beside the checkout; synthetic programme only)",
+            print("(no real frames: pass --data or restore tests/data; synthetic programme only)",
                   file=sys.stderr)  # fmt: skip
     probe = Retargeter.from_config("right")
     wrist = float(probe.neutral[0])

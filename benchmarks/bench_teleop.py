@@ -10,7 +10,7 @@ sender → sink-command time.  Prints figures, never fails.
     .venv/bin/python benchmarks/bench_teleop.py            # full run: about 2 min on 2 cores (with the video)
     .venv/bin/python benchmarks/bench_teleop.py --smoke    # tiny sizes, ~15 s (the test suite runs it)
 
-The video is ``../shared/data/human_hand_video.mp4`` beside the checkout (``--video`` picks another); without it
+The video is ``tests/data/human_hand_video.mp4`` beside the checkout (``--video`` picks another); without it
 the MediaPipe sections are skipped.  ``--smoke`` never reads it: it writes a tiny hand-less clip instead, so the
 MediaPipe and video → pipeline code paths still run.
 """
@@ -80,10 +80,8 @@ def _pct(xs, q):
 
 
 def default_video() -> Path | None:
-    from orca.paths import shared_data_dir
-
-    d = shared_data_dir()
-    return d / "human_hand_video.mp4" if d is not None and (d / "human_hand_video.mp4").is_file() else None
+    video = Path(__file__).resolve().parents[1] / "tests" / "data" / "human_hand_video.mp4"  # MIT, tests/data/README.md
+    return video if video.is_file() else None
 
 
 def tiny_clip(folder: Path, frames: int = 12) -> Path:
@@ -331,7 +329,7 @@ def main() -> None:
     ap.add_argument("--seconds", type=float, default=10.0, help="length of each streamed run")
     ap.add_argument("--rounds", type=int, default=2, help="interleaved MediaPipe passes over the video")
     ap.add_argument("--video", type=Path, default=None, help="the clip for the MediaPipe sections "
-                    "(default: ../shared/data/human_hand_video.mp4 beside the checkout)")  # fmt: skip
+                    "(default: tests/data/human_hand_video.mp4)")  # fmt: skip
     ap.add_argument("--smoke", action="store_true", help="tiny sizes, ~15 s, a generated clip; figures mean nothing")
     args = ap.parse_args()
     decode_n, max_frames = 2000, None

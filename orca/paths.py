@@ -33,9 +33,3 @@ def conf_dir() -> Path:
 def models_dir() -> Path:
     """The shipped URDF/MJCF models (``models/``)."""
     return _locate("models")
-
-
-def shared_data_dir() -> Path | None:
-    """``../shared/data`` beside the repo checkout, present in CI and on developer machines, absent in a user clone."""
-    candidate = _PACKAGE_DIR.parent.parent / "shared" / "data"
-    return candidate if candidate.is_dir() else None

@@ -1,4 +1,4 @@
-"""Shared fixtures.  Data in ../shared/data is read from there; tests that need it skip when it is absent."""
+"""Shared fixtures.  Real human-hand data ships in tests/data (MIT, see its README), so every test runs in a fresh clone."""
 
 from __future__ import annotations
 
@@ -17,13 +17,11 @@ def hand_model():
 
 
 @pytest.fixture(scope="session")
-def shared_data():
-    from orca.paths import shared_data_dir
+def human_hand_data():
+    """``tests/data``: a real human-hand video and its MediaPipe landmarks (MIT, see tests/data/README.md)."""
+    from pathlib import Path
 
-    d = shared_data_dir()
-    if d is None:
-        pytest.skip("../shared/data is absent (a user's clone); CI and developer machines have it")
-    return d
+    return Path(__file__).resolve().parent / "data"
 
 
 @pytest.fixture

@@ -11,7 +11,7 @@ the retargeter rescales each human bone to the robot's bone (per-segment scaling
 lengths.  Bone lengths do not depend on the pose, which is why calibration can run online on whatever the user
 does during the first frames: :class:`BoneCalibrator` keeps the median over ``frames`` good frames.
 
-Frame of the shared real data (``../shared/data/human_hand_right_landmarks.npz``), measured over its 621 frames:
+Frame of the real data in the tests (``tests/data/human_hand_right_landmarks.npz``, MIT), measured over its 621 frames:
 z = wrist → middle MCP exactly, x = the normal of the (wrist, index MCP, middle MCP) plane, out of the palm,
 y = z × x (thumb side).  Our wrist frame takes its normal from the (wrist, index MCP, pinky MCP) plane, so
 ``to_wrist_frame`` turns that data about its z axis by 17° (median; 13-22° p5-p95) and relabels the axes

@@ -129,7 +129,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--frame", type=int, default=120)
     args = ap.parse_args(argv)
     if args.video is not None and not args.video.is_file():  # never fall back to the synthetic hand unasked
-        ap.error(f"--video {args.video}: no such file; pass the clip, e.g. ../shared/data/human_hand_video.mp4")
+        ap.error(f"--video {args.video}: no such file; pass the clip, e.g. tests/data/human_hand_video.mp4")
     print(handframe_figure(args.out, args.video, args.frame))
     return 0
 

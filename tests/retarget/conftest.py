@@ -21,8 +21,8 @@ def kin_left():
 
 
 @pytest.fixture(scope="session")
-def real_landmarks(shared_data) -> np.ndarray:
-    return np.load(shared_data / "human_hand_right_landmarks.npz")["landmarks"]
+def real_landmarks(human_hand_data) -> np.ndarray:
+    return np.load(human_hand_data / "human_hand_right_landmarks.npz")["landmarks"]
 
 
 @pytest.fixture(scope="session")

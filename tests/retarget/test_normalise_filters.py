@@ -31,7 +31,7 @@ def test_normalise_equals_the_core_wrist_frame(real_landmarks):
             assert np.allclose(a, b, atol=1e-12) and np.allclose(ra, rb, atol=1e-12)
 
 
-def test_frame_convention_of_the_shared_data(real_landmarks):
+def test_frame_convention_of_the_real_data(real_landmarks):
     """The data's z is wrist → middle MCP and its x the palm normal: our y and (nearly) our z (docs/retarget.md)."""
     r = np.array([normalise_landmarks(lm)[1] for lm in real_landmarks])  # columns: our axes in data coordinates
     assert np.all(r[:, 2, 1] > 0.99)  # our y ≈ data z

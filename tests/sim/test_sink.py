@@ -103,4 +103,7 @@ def test_deterministic_runs_repeat_exactly():
         p.run()
         return states
 
-    assert run() == run()
+    first, second = run(), run()
+    assert len(first) == 60 * 17, f"recorded {len(first) // 17} observations of 60 ticks"  # not vacuously equal
+    assert np.ptp(np.reshape(first, (60, 17)), axis=0).max() > 0.1  # the hand moved: the runs had something to agree on
+    assert first == second

@@ -21,8 +21,8 @@ def model_path() -> Path:
 
 
 @pytest.fixture(scope="session")
-def video_path(shared_data) -> Path:
-    return shared_data / "human_hand_video.mp4"
+def video_path(human_hand_data) -> Path:
+    return human_hand_data / "human_hand_video.mp4"
 
 
 @pytest.fixture(scope="session")

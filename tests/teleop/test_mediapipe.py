@@ -1,7 +1,7 @@
 """MediaPipe on the real human-hand video: found in ≥ 95 % of frames, and the landmarks agree with the reference.
 
 To fit the test budget the video source processes one frame in three (207 of the 621 frames); the tracker still
-sees the file's own timestamps.  The reference landmarks (../shared/data/human_hand_right_landmarks.npz) are
+sees the file's own timestamps.  The reference landmarks (tests/data/human_hand_right_landmarks.npz) are
 MediaPipe world landmarks in another project's operator frame: both sides are put in orca's wrist frame
 (orca.core.frames) before comparing.
 """
@@ -53,9 +53,9 @@ def test_every_frame_is_a_right_hand_in_the_wrist_frame(video_run):
         check_hand_frame(f, handedness="right", source="video", wrist_pose=False)
 
 
-def test_landmarks_agree_with_the_reference_after_the_frame_transform(video_run, shared_data):
+def test_landmarks_agree_with_the_reference_after_the_frame_transform(video_run, human_hand_data):
     frames, _, _ = video_run
-    ref = np.load(shared_data / "human_hand_right_landmarks.npz")["landmarks"]
+    ref = np.load(human_hand_data / "human_hand_right_landmarks.npz")["landmarks"]
     assert ref.shape == (621, 21, 3)
     err = np.stack([np.linalg.norm(f.landmarks - to_wrist_frame(ref[i])[0], axis=1) for i, f in frames.items()])
     assert np.median(err) < 0.002  # 2 mm
