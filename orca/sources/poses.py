@@ -20,6 +20,7 @@ from orca.pipeline.registry import register
 
 
 class PosesConfig(ComponentConfig):
+    rate_hz: float | None = Field(50.0, gt=0, description="targets per second (Hz); None = every pipeline tick")
     sequence: list[str] = Field(["neutral", "fist", "open", "point", "spread"], min_length=1)
     hold_s: float = Field(0.3, ge=0, description="time at each pose (s)")
     transition_s: float = Field(0.5, gt=0, description="time to move between poses (s), cosine-eased")
