@@ -95,7 +95,7 @@ def test_orca_record_with_the_plan_keeps_every_episode_of_fixed_seeds(tmp_path):
     from orca.learn.recording import record
 
     res = record([
-        "task=cube", "source=plan", "task.camera_width=16", "task.camera_height=16", f"recorder.root={tmp_path / 'ds'}",
+        "task=cube", "source=plan", "task.camera_width=32", "task.camera_height=32", f"recorder.root={tmp_path / 'ds'}",
         "recorder.num_episodes=3", "recorder.episode_time_s=10", "recorder.keyboard=false", "recorder.raw_mcap=false",
         "seed=0",
     ], status=False, echo=lambda m: None)  # fmt: skip
