@@ -1,0 +1,76 @@
+"""A recorder's work off the pipeline's loop: the tap hands values to a thread and returns at once.
+
+Encoding a camera frame or a scene for a viewer takes about a millisecond; done in the scheduler's tick it would
+eat the loop's budget (the JSON+base64 recorder overran 49 times in 2 s).  ``conflate=True`` (live views) keeps
+only the newest value of each stream, so a slow viewer shows the latest state and never builds up latency;
+``conflate=False`` (files) keeps every value in order, up to ``max_pending``, and counts what it had to drop.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections import deque
+from collections.abc import Callable
+from typing import Any
+
+Handler = Callable[[str, Any, float], None]
+
+
+class TapWorker:
+    def __init__(self, handle: Handler, *, conflate: bool, max_pending: int = 4096, name: str = "orca-viz") -> None:
+        self._handle = handle
+        self.conflate = conflate
+        self.max_pending = max_pending
+        self._latest: dict[str, tuple[Any, float]] = {}
+        self._queue: deque[tuple[str, Any, float]] = deque()
+        self._cv = threading.Condition()
+        self._closing = False
+        self.dropped = 0
+        self.handled = 0
+        self.error: BaseException | None = None
+        self._thread = threading.Thread(target=self._run, name=name, daemon=True)
+        self._thread.start()
+
+    def put(self, stream: str, value: Any, t: float) -> None:
+        with self._cv:
+            if self.conflate:
+                if stream in self._latest:
+                    self.dropped += 1
+                self._latest[stream] = (value, t)
+            elif len(self._queue) >= self.max_pending:
+                self.dropped += 1
+                return
+            else:
+                self._queue.append((stream, value, t))
+            self._cv.notify()
+
+    def _take(self) -> list[tuple[str, Any, float]]:
+        if self.conflate:
+            items = [(s, v, t) for s, (v, t) in self._latest.items()]
+            self._latest.clear()
+        else:
+            items = list(self._queue)
+            self._queue.clear()
+        return items
+
+    def _run(self) -> None:
+        while True:
+            with self._cv:
+                while not (self._latest or self._queue or self._closing):
+                    self._cv.wait()
+                items = self._take()
+                if not items and self._closing:
+                    return
+            for stream, value, t in items:
+                try:
+                    self._handle(stream, value, t)
+                    self.handled += 1
+                except Exception as e:  # noqa: BLE001 - reported by close(); the pipeline keeps running
+                    self.error = self.error or e
+
+    def close(self, timeout: float = 10.0) -> None:
+        """Handle what is pending, then stop the thread."""
+        with self._cv:
+            self._closing = True
+            self._cv.notify()
+        self._thread.join(timeout)
