@@ -49,10 +49,12 @@ def test_recording_has_schemas_and_every_stream(tmp_path):
     with open(path, "rb") as f:
         reader = make_reader(f)
         summary = reader.get_summary()
-        topics = {c.topic: summary.schemas[c.schema_id].name for c in summary.channels.values()}
+        # the pipeline's own streams (what replay plays); the viewer's topics start with '/' (tests/viz)
+        topics = {c.topic: summary.schemas[c.schema_id].name for c in summary.channels.values()
+                  if not c.topic.startswith("/")}  # fmt: skip
         assert topics == {"source.joints": "orca.JointPositions", "sink.observation": "orca.Observation"}
         counts = summary.statistics.channel_message_counts
-        by_topic = {summary.channels[c].topic: n for c, n in counts.items()}
+        by_topic = {summary.channels[c].topic: n for c, n in counts.items() if summary.channels[c].topic in topics}
     assert by_topic == {"source.joints": 100, "sink.observation": 200}  # poses at 50 Hz, sink at 100 Hz, 2 s
 
 

@@ -1,0 +1,153 @@
+"""recorder=mcap (format=foxglove) read back with the mcap library and decoded with the Foxglove SDK's schemas."""
+
+import json
+
+import numpy as np
+import pytest
+
+from orca.config import compose
+from orca.core.types import HandFrame, Image, Observation, OrcaJointPositions
+from orca.pipeline import build_pipeline
+from orca.pipeline.component import RunContext
+from orca.record.mcap import McapConfig, McapRecorder
+from orca.sources.replay import read_messages
+from orca.teleop.mediapipe_hands import HAND_BONES
+
+pytest.importorskip("foxglove")
+
+
+def _decoder(schema):
+    from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
+
+    fds = descriptor_pb2.FileDescriptorSet.FromString(schema.data)
+    pool = descriptor_pool.DescriptorPool()
+    pending = list(fds.file)
+    while pending:  # add files after their dependencies
+        fd = pending.pop(0)
+        try:
+            pool.Add(fd)
+        except TypeError:
+            pending.append(fd)
+    return message_factory.GetMessageClass(pool.FindMessageTypeByName(schema.name))
+
+
+def _read(path):
+    """{topic: (schema, channel, [decoded message])}, with protobuf schemas checked against the SDK's."""
+    import foxglove.messages as fm
+    from mcap.reader import make_reader
+
+    out: dict = {}
+    decoders = {}
+    with open(path, "rb") as f:
+        for schema, channel, message in make_reader(f).iter_messages():
+            if channel.message_encoding == "protobuf":
+                assert schema.encoding == "protobuf"
+                sdk = getattr(fm, schema.name.removeprefix("foxglove.")).get_schema()
+                assert schema.name == sdk.name and bytes(schema.data) == bytes(sdk.data)
+                dec = decoders.setdefault(schema.name, _decoder(schema))
+                value = dec.FromString(message.data)
+            else:
+                assert channel.message_encoding == "json" and schema.encoding == "jsonschema"
+                value = json.loads(message.data)
+            out.setdefault(channel.topic, (schema, channel, []))[2].append(value)
+    return out
+
+
+def _feed(tmp_path, **cfg):
+    from orca.core.hand_model import default_hand_model
+
+    path = tmp_path / "v.mcap"
+    rec = McapRecorder(McapConfig(path=str(path), **cfg), RunContext(hand=default_hand_model()))
+    rec.node_name = "recorder"
+    rng = np.random.default_rng(0)
+    rec.start()
+    frames = [rng.integers(0, 255, (48, 64, 3), dtype=np.uint8) for _ in range(3)]
+    for k in range(6):
+        t = 1.0 + 0.01 * k
+        q = OrcaJointPositions.from_dict({"index_mcp": 0.1 * k, "wrist": 0.05})
+        img = Image("top", frames[k // 2], time=0.5 + k // 2)  # a new camera frame every other tick
+        obs = Observation(state=OrcaJointPositions.from_array(np.full(17, 0.02 * k), rom="clamp"),
+                          images={"top": img}, time=t)  # fmt: skip
+        pts = rng.normal(0, 0.03, (21, 3))
+        rec.record("source.hand", HandFrame(landmarks=pts, handedness="right", source_time=t, receive_time=t), t)
+        rec.record("retargeter.joints", q, t)
+        rec.record("sink.top", img, t)
+        rec.record("sink.observation", obs, t)
+    rec.stop()
+    return path, frames, rec
+
+
+def test_topics_schemas_and_content(tmp_path, capsys):
+    import cv2
+
+    path, frames, rec = _feed(tmp_path, image_format="png")
+    err = capsys.readouterr().err
+    assert f"writing {path}" in err and f"wrote {path}" in err and "messages" in err
+    topics = _read(path)
+    assert {t: s.name for t, (s, _, _) in topics.items()} == {
+        "source.hand": "orca.HandFrame", "retargeter.joints": "orca.JointPositions",
+        "sink.observation": "orca.Observation", "/tf": "foxglove.FrameTransforms",
+        "/hand/model": "foxglove.SceneUpdate", "/human/landmarks": "foxglove.SceneUpdate",
+        "/camera/top": "foxglove.CompressedImage", "/joints/state": "orca.JointValues",
+        "/joints/target": "orca.JointValues",
+    }  # fmt: skip
+    # each camera frame once (the sink's port and its observation carry the same frame), losslessly in PNG
+    imgs = topics["/camera/top"][2]
+    assert [m.format for m in imgs] == ["png"] * 3
+    for m, px in zip(imgs, frames, strict=True):
+        back = cv2.imdecode(np.frombuffer(m.data, np.uint8), cv2.IMREAD_COLOR)[:, :, ::-1]
+        assert np.array_equal(back, px)
+    # the hand model: one entity per link for the state and for the ghost, in frames the transforms provide
+    from orca.viz.scene import load_scene
+
+    scene = load_scene("right")
+    model = topics["/hand/model"][2]
+    ids = {e.id for m in model for e in m.entities}
+    assert ids >= {f"state/{lk}" for lk in {v.link for v in scene.visuals}}
+    assert any(e.id.startswith("target/") and e.cubes and e.cubes[0].color.a < 0.5 for m in model for e in m.entities)
+    tf_children = {t.child_frame_id for m in topics["/tf"][2] for t in m.transforms}
+    assert {f"state/{lk}" for lk in scene.links} <= tf_children and "human" in tf_children
+    # the target pose: index_mcp rotates by the commanded angle; unset joints keep the neutral pose
+    joint = next(j for j in scene.joints if j.name == "index_mcp")
+    last = [t for m in topics["/tf"][2] for t in m.transforms if t.child_frame_id == f"target/{joint.child}"][-1]
+    from scipy.spatial.transform import Rotation
+
+    rel = Rotation.from_matrix(joint.origin[:3, :3]).inv() * Rotation.from_quat(
+        [last.rotation.x, last.rotation.y, last.rotation.z, last.rotation.w])  # fmt: skip
+    assert np.isclose(abs(rel.magnitude()), 0.5, atol=1e-6)
+    # landmarks: 21 spheres and every MediaPipe bone as a line segment, in the human frame
+    lm = topics["/human/landmarks"][2][-1].entities[0]
+    assert lm.frame_id == "human" and len(lm.spheres) == 21 and len(lm.lines[0].points) == 2 * len(HAND_BONES)
+    # joints plottable by name
+    st = topics["/joints/state"][2]
+    assert len(st) == 6 and np.isclose(st[-1]["index_mcp"], 0.1) and st[-1]["stream"] == "sink.observation"
+    assert topics["/joints/target"][2][-1]["index_mcp"] == pytest.approx(0.5)
+    # orca JSON observation carries no pixels (images only once, on /camera/top)
+    assert "data" not in json.dumps(topics["sink.observation"][2][0])
+    assert rec.stats()["dropped"] == 0
+
+
+def test_jpeg_is_smaller_than_legacy_base64_json(tmp_path):
+    fox, _, _ = _feed(tmp_path)
+    legacy_dir = tmp_path / "legacy"
+    legacy_dir.mkdir()
+    legacy, _, _ = _feed(legacy_dir, format="json", compression="none")
+    topics = _read(fox)
+    assert all(m.format == "jpeg" for m in topics["/camera/top"][2])
+    assert "/tf" not in _read(legacy)
+    assert fox.stat().st_size < legacy.stat().st_size / 2  # each frame once, compressed, versus twice in base64
+
+
+def test_replay_plays_the_new_files(tmp_path):
+    path = tmp_path / "run.mcap"
+    cfg = compose(["source=synthetic", "sink=mock", "recorder=mcap", f"recorder.path={path}",
+                   "pipeline.deterministic=true", "pipeline.duration_s=1"])  # fmt: skip
+    build_pipeline(cfg).run()
+    _, hands = read_messages(path, "source.hand")
+    out = tmp_path / "again.mcap"
+    cfg = compose(["source=replay", f"source.path={path}", "sink=mock", "recorder=mcap", f"recorder.path={out}",
+                   "pipeline.deterministic=true", "pipeline.duration_s=null"])  # fmt: skip
+    r = build_pipeline(cfg).run()
+    assert r.stop_reason == "source 'replay' finished"
+    _, again = read_messages(out, "source.hand")
+    assert [m[2] for m in again] == [m[2] for m in hands]
