@@ -5,6 +5,7 @@ defaults:
   - retargeter: keyvector
   - sink: sim
   - recorder: none
+  - viz: none            # a live view: foxglove (WebSocket) or rerun
   - task: null
   - platform: null      # an arm platform for sink=arm: panda, panda_bimanual, openarm
   - _self_

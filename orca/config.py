@@ -15,7 +15,7 @@ from typing import Any
 from orca.errors import ConfigError
 
 #: config groups whose entry is a pipeline node, in the order they appear in messages
-NODE_GROUPS: tuple[str, ...] = ("source", "retargeter", "sink", "recorder")
+NODE_GROUPS: tuple[str, ...] = ("source", "retargeter", "sink", "recorder", "viz")
 
 
 def group_options(group: str) -> list[str]:

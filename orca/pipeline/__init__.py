@@ -71,7 +71,8 @@ def make_component(group: str, params: Mapping[str, Any], ctx: RunContext) -> Co
         raise ConfigError(f"{group} has no 'type': set {group}=<option> (see `orca list`)")
     if name == "none":
         return None
-    kind = Kind(group) if group in Kind._value2member_map_ else Kind.SOURCE
+    # ``viz`` is a second recorder slot (a live view beside a file recorder)
+    kind = Kind.RECORDER if group == "viz" else Kind(group) if group in Kind._value2member_map_ else Kind.SOURCE
     try:
         cls = registry.get(kind, str(name))
     except registry.UnknownComponentError as e:

@@ -23,7 +23,7 @@ PACKAGES: dict[Kind, tuple[str, ...]] = {
     Kind.RETARGETER: ("orca.retarget",),
     Kind.SINK: ("orca.sinks",),
     Kind.ENV: ("orca.sim.envs", "orca.arm.envs"),
-    Kind.RECORDER: ("orca.record",),
+    Kind.RECORDER: ("orca.record", "orca.viz"),
 }
 
 _REGISTRY: dict[Kind, dict[str, type[Component]]] = {k: {} for k in Kind}

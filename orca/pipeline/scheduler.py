@@ -146,6 +146,8 @@ class Scheduler:
         self._t_start = 0.0
         self._t_now = 0.0
         self._started: list[str] = []
+        #: recorders that show the run's figures live (a viewer's latency plot) get the report once a period
+        self._report_to = [c for c in graph.nodes.values() if callable(getattr(c, "on_report", None))]
 
     # --- public --------------------------------------------------------------------------------------------
     def request_stop(self, reason: str = "stop requested") -> None:
@@ -245,9 +247,13 @@ class Scheduler:
                 k = int((end - t0) / self.period) + 1  # skip the missed ticks instead of bursting
             else:
                 k += 1
-            if self.on_status is not None and not self.deterministic and end >= next_status:
+            if (self.on_status is not None or self._report_to) and not self.deterministic and end >= next_status:
                 next_status = end + self.status_period_s
-                self.on_status(self.report())
+                report = self.report()
+                for comp in self._report_to:
+                    comp.on_report(report)  # type: ignore[attr-defined]
+                if self.on_status is not None:
+                    self.on_status(report)
 
     def _wait_until(self, deadline: float) -> float:
         """Sleep until ``deadline``; with ``wake_on_input``, run a tick whenever a blocking source publishes."""

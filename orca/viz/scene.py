@@ -15,7 +15,7 @@ import numpy as np
 
 from orca.core.joints import JOINT_INDEX, NUM_JOINTS
 from orca.errors import OrcaError
-from orca.retarget.kinematics import _rot
+from orca.retarget.kinematics import _skew
 from orca.teleop.landmarks import quat_from_matrix
 
 
@@ -71,6 +71,22 @@ class HandScene:
         self.links = [root, *(j.child for j in joints)]
         self._fixed = [j for j in joints if j.index < 0]
         self._moving = [j for j in joints if j.index >= 0]
+        # batched Rodrigues: R_j(q) = O_j (I + sin q K_j + (1 - cos q) K_j^2), for all movable joints at once
+        self._m_origin = np.stack([j.origin for j in self._moving]) if self._moving else np.zeros((0, 4, 4))
+        k = np.stack([_skew(j.axis) for j in self._moving]) if self._moving else np.zeros((0, 3, 3))
+        self._m_k, self._m_kk = k, k @ k
+        self._m_index = np.array([j.index for j in self._moving], dtype=np.intp)
+        # links in tree order (parents first), each with its parent's row and its joint (fixed or movable)
+        depth = {lk: len(self.link_path(lk)) for lk in self.links}
+        self._order = sorted(self.links, key=depth.__getitem__)
+        self._row = {lk: i for i, lk in enumerate(self._order)}
+        by_child = {j.child: j for j in joints}
+        moving_row = {j.child: i for i, j in enumerate(self._moving)}
+        self._parent_row = [self._row[by_child[lk].parent] if lk in by_child else -1 for lk in self._order]
+        self._joint_of = [(moving_row.get(lk, -1), by_child[lk].origin if lk in by_child else np.eye(4))
+                          for lk in self._order]  # fmt: skip
+        self._vis_row = np.array([self._row[v.link] for v in visuals], dtype=np.intp)
+        self._vis_origin = np.stack([v.origin for v in visuals]) if visuals else np.zeros((0, 4, 4))
 
     @classmethod
     def from_urdf(cls, path: str | Path) -> HandScene:
@@ -127,17 +143,41 @@ class HandScene:
         """The fixed joints' transforms (they never change)."""
         return [_frame(prefix + j.parent, prefix + j.child, j.origin) for j in self._fixed]
 
-    def moving_frames(self, q: np.ndarray, prefix: str = "") -> list[Frame]:
-        """The movable joints' transforms for ``q`` (17 canonical joints, rad)."""
+    def _moving_transforms(self, q: np.ndarray) -> np.ndarray:
         q = np.asarray(q, dtype=np.float64)
         if q.shape != (NUM_JOINTS,):
             raise ValueError(f"a joint vector has {NUM_JOINTS} entries, got shape {q.shape}")
-        out = []
-        for j in self._moving:
-            t = j.origin.copy()
-            t[:3, :3] = t[:3, :3] @ _rot(j.axis, float(q[j.index]))
-            out.append(_frame(prefix + j.parent, prefix + j.child, t))
+        a = q[self._m_index][:, None, None]
+        rot = np.eye(3) + np.sin(a) * self._m_k + (1.0 - np.cos(a)) * self._m_kk
+        t = self._m_origin.copy()
+        t[:, :3, :3] = self._m_origin[:, :3, :3] @ rot
+        return t
+
+    def moving_frames(self, q: np.ndarray, prefix: str = "") -> list[Frame]:
+        """The movable joints' transforms for ``q`` (17 canonical joints, rad)."""
+        from scipy.spatial.transform import Rotation
+
+        t = self._moving_transforms(q)
+        quats = Rotation.from_matrix(t[:, :3, :3]).as_quat()  # x, y, z, w
+        return [Frame(prefix + j.parent, prefix + j.child, tuple(t[i, :3, 3].tolist()), tuple(quats[i].tolist()))
+                for i, j in enumerate(self._moving)]  # type: ignore[arg-type]  # fmt: skip
+
+    def link_poses(self, q: np.ndarray) -> dict[str, np.ndarray]:
+        """Every link's 4x4 pose in the root's frame for ``q`` (for viewers that take world-space geometry)."""
+        poses = self._poses(q)
+        return {lk: poses[i] for i, lk in enumerate(self._order)}
+
+    def _poses(self, q: np.ndarray) -> np.ndarray:
+        moving = self._moving_transforms(q)
+        out = np.empty((len(self._order), 4, 4))
+        for i, (parent, (m, origin)) in enumerate(zip(self._parent_row, self._joint_of, strict=True)):
+            local = moving[m] if m >= 0 else origin
+            out[i] = local if parent < 0 else out[parent] @ local
         return out
+
+    def visual_poses(self, q: np.ndarray) -> np.ndarray:
+        """(V, 4, 4): every visual's pose in the root's frame, in :attr:`visuals` order."""
+        return self._poses(q)[self._vis_row] @ self._vis_origin
 
     def frames(self, q: np.ndarray, prefix: str = "") -> list[Frame]:
         return self.static_frames(prefix) + self.moving_frames(q, prefix)

@@ -17,9 +17,12 @@ Handler = Callable[[str, Any, float], None]
 
 
 class TapWorker:
-    def __init__(self, handle: Handler, *, conflate: bool, max_pending: int = 4096, name: str = "orca-viz") -> None:
+    def __init__(self, handle: Handler, *, conflate: bool, max_pending: int = 4096, name: str = "orca-viz",
+                 max_hz: float | None = None) -> None:  # fmt: skip
         self._handle = handle
         self.conflate = conflate
+        #: a live view needs no more than a screen's rate; between batches the newest values accumulate
+        self._min_period = 1.0 / max_hz if max_hz else 0.0
         self.max_pending = max_pending
         self._latest: dict[str, tuple[Any, float]] = {}
         self._queue: deque[tuple[str, Any, float]] = deque()
@@ -54,7 +57,10 @@ class TapWorker:
         return items
 
     def _run(self) -> None:
+        import time
+
         while True:
+            t_batch = time.monotonic()
             with self._cv:
                 while not (self._latest or self._queue or self._closing):
                     self._cv.wait()
@@ -67,6 +73,8 @@ class TapWorker:
                     self.handled += 1
                 except Exception as e:  # noqa: BLE001 - reported by close(); the pipeline keeps running
                     self.error = self.error or e
+            if self._min_period and not self._closing:
+                time.sleep(max(0.0, t_batch + self._min_period - time.monotonic()))
 
     def close(self, timeout: float = 10.0) -> None:
         """Handle what is pending, then stop the thread."""

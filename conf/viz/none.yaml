@@ -1,0 +1,2 @@
+# No live view.
+type: none
