@@ -1,0 +1,154 @@
+"""Viewer and recorder cost on the loop, and MCAP size: a teleop-shaped pipeline with two 224² cameras.
+
+source=synthetic (30 Hz HandFrames) -> retargeter=keyvector -> a mock hand sink that also publishes two cameras
+at 30 Hz (a moving gradient, compressible like a rendered scene; defined here), at pipeline.rate_hz=100, run in
+real time for ``--seconds``, once per configuration: nothing attached; the legacy JSON MCAP; the Foxglove MCAP;
+the live Foxglove server with a WebSocket client subscribed to every channel; Rerun saving a .rrd; MCAP and
+Foxglove together.  Prints loop rate, tick p99, jitter p99, overruns, the recorder's tap p99 and MB per minute.
+Run: PYTHONPATH=. .venv/bin/python benchmarks/bench_viz.py [--seconds 10]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).parent))
+from _machine import machine  # noqa: E402
+
+from orca.core.types import Image, Observation  # noqa: E402
+from orca.pipeline import make_component  # noqa: E402
+from orca.pipeline.component import RunContext  # noqa: E402
+from orca.pipeline.graph import build_graph  # noqa: E402
+from orca.pipeline.scheduler import Scheduler  # noqa: E402
+from orca.sinks.mock import MockSink  # noqa: E402
+
+
+class CameraMockSink(MockSink):
+    """The mock hand plus two cameras at 30 Hz, on their own ports and inside the observation (as sink=sim)."""
+
+    CAMS = ("top", "wrist")
+
+    def output_ports(self):
+        return {"observation": Observation, **dict.fromkeys(self.CAMS, Image)}
+
+    def start(self):
+        super().start()
+        yy, xx = np.mgrid[0:224, 0:224]
+        self._base = np.stack([xx, yy, (xx + yy) // 2], axis=-1).astype(np.uint8)
+        self._next = -1.0
+
+    def step(self, inputs, t):
+        out = dict(super().step(inputs, t) or {})
+        obs = out.get("observation")
+        if t >= self._next and obs is not None:
+            self._next = t + 1 / 30
+            shift = int(t * 60) % 224
+            imgs = {c: Image(c, np.roll(self._base, shift + 50 * i, axis=1), time=t) for i, c in enumerate(self.CAMS)}
+            out.update(imgs)
+            out["observation"] = Observation(state=obs.state, action=obs.action, images=imgs, time=t)
+        return out
+
+
+def _client(port: int, stop: threading.Event, counts: dict) -> None:
+    from websockets.exceptions import ConnectionClosed
+    from websockets.sync.client import connect
+
+    try:
+        _consume(port, stop, counts, connect)
+    except ConnectionClosed:  # the server stops at the end of the run
+        pass
+
+
+def _consume(port: int, stop: threading.Event, counts: dict, connect) -> None:
+    with connect(f"ws://127.0.0.1:{port}", subprotocols=["foxglove.sdk.v1", "foxglove.websocket.v1"]) as ws:
+        sub = 0
+        while not stop.is_set():
+            try:
+                msg = ws.recv(timeout=0.2)
+            except TimeoutError:
+                continue
+            if isinstance(msg, str):
+                m = json.loads(msg)
+                if m.get("op") == "advertise":
+                    subs = [{"id": (sub := sub + 1), "channelId": c["id"]} for c in m["channels"]]
+                    ws.send(json.dumps({"op": "subscribe", "subscriptions": subs}))
+            else:
+                counts["messages"] = counts.get("messages", 0) + 1
+                counts["bytes"] = counts.get("bytes", 0) + len(msg)
+
+
+def run(config: dict, seconds: float, tmp: Path) -> dict:
+    from orca.core.hand_model import default_hand_model
+
+    ctx = RunContext(hand=default_hand_model(), rate_hz=100, output_dir=tmp)
+    nodes = {"source": make_component("source", {"type": "synthetic"}, ctx),
+             "retargeter": make_component("retargeter", {"type": "keyvector"}, ctx)}  # fmt: skip
+    sink = CameraMockSink(MockSink.Config(), ctx)
+    sink.node_name = "sink"
+    nodes["sink"] = sink
+    for group in ("recorder", "viz"):
+        if group in config:
+            nodes[group] = make_component(group, config[group], ctx)
+    graph = build_graph(nodes, rate_hz=100)
+    stop, counts, th = threading.Event(), {}, None
+    sched = Scheduler(graph, 100)
+    if "viz" in config and config["viz"]["type"] == "foxglove":
+        viz = nodes["viz"]
+        orig = viz.start
+
+        def start_and_connect():
+            orig()
+            nonlocal th
+            th = threading.Thread(target=_client, args=(viz.port, stop, counts), daemon=True)
+            th.start()
+
+        viz.start = start_and_connect  # type: ignore[method-assign]
+    r = sched.run(duration_s=seconds)
+    stop.set()
+    if th is not None:
+        th.join(2)
+    size = sum(p.stat().st_size for p in tmp.rglob("*") if p.is_file())
+    taps = [n for n in r.nodes if n.kind == "recorder"]
+    return {"rate": r.rate_hz, "tick_p99": r.tick_p99_ms, "jitter_p99": r.jitter_p99_ms, "overruns": r.overruns,
+            "tap_p99": max((n.p99_ms for n in taps), default=0.0), "mb_min": size / 1e6 / r.duration_s * 60,
+            "client_msgs": counts.get("messages", 0)}  # fmt: skip
+
+
+CONFIGS = {
+    "nothing attached": {},
+    "recorder=mcap format=json (before)": {"recorder": {"type": "mcap", "format": "json"}},
+    "recorder=mcap (Foxglove schemas, after)": {"recorder": {"type": "mcap"}},
+    "viz=foxglove + a subscribed client": {"viz": {"type": "foxglove", "port": 0}},
+    "viz=rerun mode=save": {"viz": {"type": "rerun", "mode": "save"}},
+    "recorder=mcap + viz=foxglove + client": {"recorder": {"type": "mcap"}, "viz": {"type": "foxglove", "port": 0}},
+}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--seconds", type=float, default=10.0)
+    ap.add_argument("--only", default=None, help="substring of one configuration's name")
+    args = ap.parse_args()
+    print(f"machine: {machine()}")
+    print(f"pipeline: synthetic 30 Hz -> keyvector -> mock hand + 2 cameras 224x224 @ 30 Hz, 100 Hz, {args.seconds:g} s\n")
+    print("| attached | loop Hz | tick p99 ms | jitter p99 ms | overruns | tap p99 ms | MB/min | client msgs |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, cfg in CONFIGS.items():
+        if args.only and args.only not in name:
+            continue
+        with tempfile.TemporaryDirectory() as d:
+            r = run(cfg, args.seconds, Path(d))
+        print(f"| {name} | {r['rate']:.1f} | {r['tick_p99']:.2f} | {r['jitter_p99']:.2f} | {r['overruns']} | "
+              f"{r['tap_p99']:.3f} | {r['mb_min']:.1f} | {r['client_msgs'] or ''} |", flush=True)  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
