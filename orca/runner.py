@@ -50,19 +50,33 @@ def run_multirun(overrides: Sequence[str]) -> None:
         _precheck([f"{key}={v}" for v in values.split(",")] if "," in values else [ov])
 
     from orca.errors import OrcaError
+    from orca.pipeline.metrics import sweep_table, write_metrics
 
     failed: list[str] = []
+    results: list[tuple[str, dict | None]] = []
+    swept_keys = {ov.partition("=")[0].lstrip("+~") for ov in overrides if "," in ov.partition("=")[2]}
 
     @hydra.main(config_path=str(conf_dir()), config_name="config", version_base=None)
     def _job(cfg: DictConfig) -> None:
         from hydra.core.hydra_config import HydraConfig
 
+        hc = HydraConfig.get()
+        job = hc.job
+        swept = [o for o in job.override_dirname.split(",") if o.partition("=")[0] in swept_keys]
+        label = f"#{job.num} {' '.join(swept)}".strip()
         try:
-            run_config(cfg, status=False)
+            report = run_config(cfg, status=False)
         except OrcaError as e:  # one line per bad job; the other jobs of the sweep still run
-            job = HydraConfig.get().job
             failed.append(str(job.num))
+            results.append((label, None))
             print(f"orca: error: job #{job.num} ({' '.join(job.override_dirname.split(','))}): {e}", file=sys.stderr)
+            return
+        # each job's figures beside its Hydra output (rates, latencies, drops, the components' own counters)
+        from pathlib import Path
+
+        path = Path(hc.runtime.output_dir) / "metrics.json"
+        results.append((label, write_metrics(report, path, list(job.override_dirname.split(",")))))
+        print(f"orca: job #{job.num}: figures in {path}", file=sys.stderr)
 
     argv = sys.argv
     sys.argv = ["orca", "--multirun", *overrides]
@@ -73,6 +87,13 @@ def run_multirun(overrides: Sequence[str]) -> None:
             raise ConfigError("the sweep failed: see the message above") from None
     finally:
         sys.argv = argv
+        if results:
+            from rich.console import Console
+
+            console = Console(stderr=True)
+            if not console.is_terminal:
+                console.width = 160  # a log file: one line per job rather than wrapped cells
+            console.print(sweep_table(results))
     if failed:
         jobs = f"{len(failed)} sweep job{'s' if len(failed) > 1 else ''}"
         raise ConfigError(f"{jobs} failed (#{', #'.join(failed)}): see the error lines above")
