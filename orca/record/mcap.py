@@ -125,6 +125,7 @@ class McapRecorder(Recorder):
         self._scene: Any = None
         self._t0: float | None = None
         self._wall0 = 0
+        self._logs: Any = None
         self.skipped = 0
 
     def start(self) -> None:
@@ -144,6 +145,10 @@ class McapRecorder(Recorder):
             raise OrcaError(f"recorder.path: cannot write {self.path} ({e.strerror}): choose a writable path") from None
         self._worker = TapWorker(self._write, conflate=False, max_pending=self.config.max_pending,
                                  name=f"orca-{self.node_name}")  # fmt: skip
+        if self._scene is not None:
+            from orca.viz.worker import LogTap
+
+            self._logs = LogTap(self._worker)
         announce(self.node_name, f"writing {self.path} (mcap, {self.config.format})")
 
     def record(self, stream: str, value: Any, t: float) -> None:
@@ -153,6 +158,13 @@ class McapRecorder(Recorder):
     def _write(self, stream: str, value: Any, t: float) -> None:
         w = self._writer
         assert w is not None
+        if stream.startswith("\0log"):  # a log record: t is its wall-clock time
+            from orca.viz.foxglove_msgs import LOG, log_message
+
+            level, text, name = value
+            ns = int(t * 1e9)
+            _write_viz(w, LOG, log_message(text, ns, level, name), ns, ns)
+            return
         if self._t0 is None:
             self._t0, self._wall0 = t, time.time_ns()
         log_ns = self._wall0 + int((t - self._t0) * 1e9)
@@ -179,6 +191,8 @@ class McapRecorder(Recorder):
             _write_viz(w, topic, msg, pub, log_ns)
 
     def stop(self) -> None:
+        if self._logs is not None:
+            self._logs.close()
         if self._worker is not None:
             self._worker.close()
         if self._writer is not None:

@@ -49,6 +49,7 @@ class FoxgloveView(Recorder):
         self.server: Any = None
         self._channels: dict[str, Any] = {}
         self._worker: Any = None
+        self._logs: Any = None
         self._t0: float | None = None
         self._wall0 = 0
         self.sent = 0
@@ -62,7 +63,7 @@ class FoxgloveView(Recorder):
 
         from orca.viz.foxglove_msgs import FoxgloveScene
         from orca.viz.scene import load_scene
-        from orca.viz.worker import TapWorker
+        from orca.viz.worker import LogTap, TapWorker
 
         hand = self.ctx.hand
         self._scene = FoxgloveScene(load_scene(hand.side), image_format=self.config.image_format,
@@ -77,6 +78,7 @@ class FoxgloveView(Recorder):
             raise OrcaError(f"viz: cannot start the Foxglove server on {self.config.host}:{self.config.port} "
                             f"({e}): choose another viz.port (0 = any free port)") from None  # fmt: skip
         self._worker = TapWorker(self._send, conflate=True, max_hz=self.config.max_hz, name="orca-foxglove")
+        self._logs = LogTap(self._worker)
         announce(self.node_name, f"Foxglove live view on ws://{self.config.host}:{self.port} "
                                  "(open connection in Foxglove; layout: docs/foxglove_layout.json)")  # fmt: skip
 
@@ -108,6 +110,13 @@ class FoxgloveView(Recorder):
         from orca.viz.foxglove_msgs import LATENCY, FoxgloveScene
 
         now = time.time_ns()
+        if stream.startswith("\0log"):
+            from orca.viz.foxglove_msgs import LOG, log_message
+
+            level, text, name = value
+            msg = log_message(text, int(t * 1e9), level, name)
+            self._channel(LOG, msg).log(msg.encode(), log_time=int(t * 1e9))
+            return
         if stream == "\0latency":
             self._channel(LATENCY, b"").log(FoxgloveScene.latency(value), log_time=now)
             return
@@ -116,6 +125,8 @@ class FoxgloveView(Recorder):
             self.sent += 1
 
     def stop(self) -> None:
+        if self._logs is not None:
+            self._logs.close()
         if self._worker is not None:
             self._worker.close(timeout=2.0)
         if self.server is not None:

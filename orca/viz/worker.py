@@ -82,3 +82,29 @@ class TapWorker:
             self._closing = True
             self._cv.notify()
         self._thread.join(timeout)
+
+
+class LogTap:
+    """Forwards the ``orca`` loggers' records (warnings and above, as configured) to a worker as ``\\0log`` values.
+
+    Each record gets a stream key of its own, so a conflating worker never merges two log lines.
+    """
+
+    def __init__(self, worker: TapWorker, logger_name: str = "orca") -> None:
+        import logging
+
+        worker_ref = worker
+        self._n = 0
+
+        class _Handler(logging.Handler):
+            def emit(inner, record: logging.LogRecord) -> None:  # noqa: N805 - the enclosing self is the tap
+                self._n += 1
+                level = record.levelname.lower()
+                worker_ref.put(f"\0log{self._n}", (level, record.getMessage(), record.name), record.created)
+
+        self._logger = logging.getLogger(logger_name)
+        self._handler = _Handler()
+        self._logger.addHandler(self._handler)
+
+    def close(self) -> None:
+        self._logger.removeHandler(self._handler)

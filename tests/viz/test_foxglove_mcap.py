@@ -61,6 +61,9 @@ def _feed(tmp_path, **cfg):
     rec.node_name = "recorder"
     rng = np.random.default_rng(0)
     rec.start()
+    import logging
+
+    logging.getLogger("orca.viz.test").warning("a warning during the run")
     frames = [rng.integers(0, 255, (48, 64, 3), dtype=np.uint8) for _ in range(3)]
     for k in range(6):
         t = 1.0 + 0.01 * k
@@ -89,8 +92,10 @@ def test_topics_schemas_and_content(tmp_path, capsys):
         "sink.observation": "orca.Observation", "/tf": "foxglove.FrameTransforms",
         "/hand/model": "foxglove.SceneUpdate", "/human/landmarks": "foxglove.SceneUpdate",
         "/camera/top": "foxglove.CompressedImage", "/joints/state": "orca.JointValues",
-        "/joints/target": "orca.JointValues",
+        "/joints/target": "orca.JointValues", "/log": "foxglove.Log",
     }  # fmt: skip
+    (log,) = topics["/log"][2]
+    assert log.message == "a warning during the run" and log.name == "orca.viz.test" and log.level == 3  # WARNING
     # each camera frame once (the sink's port and its observation carry the same frame), losslessly in PNG
     imgs = topics["/camera/top"][2]
     assert [m.format for m in imgs] == ["png"] * 3
@@ -151,3 +156,23 @@ def test_replay_plays_the_new_files(tmp_path):
     assert r.stop_reason == "source 'replay' finished"
     _, again = read_messages(out, "source.hand")
     assert [m[2] for m in again] == [m[2] for m in hands]
+
+
+def test_layout_opens_the_3d_view_cameras_and_plots_on_topics_the_recorder_writes():
+    from pathlib import Path
+
+    from orca.viz import foxglove_msgs as fm
+
+    layout = json.loads((Path(__file__).resolve().parents[2] / "docs" / "foxglove_layout.json").read_text())
+    panels = layout["configById"]
+    assert {p.split("!")[0] for p in panels} >= {"3D", "Image", "Plot"}
+    assert set(panels["3D!hand"]["topics"]) == {fm.MODEL, fm.LANDMARKS}
+    assert {panels[p]["imageMode"]["imageTopic"] for p in panels if p.startswith("Image!")} == {
+        fm.camera_topic("top"), fm.camera_topic("wrist")}  # fmt: skip
+    from orca.core.joints import JOINT_NAMES
+
+    for p in panels["Plot!joints"]["paths"]:
+        topic, field = p["value"].split(".")
+        assert topic in (fm.JOINTS_STATE, fm.JOINTS_TARGET) and field in JOINT_NAMES
+    placed = json.dumps(layout["layout"])
+    assert all(f'"{p}"' in placed for p in panels)
