@@ -11,24 +11,10 @@ from orca.pipeline import build_pipeline
 from orca.pipeline.component import RunContext
 from orca.record.mcap import McapConfig, McapRecorder
 from orca.sources.replay import read_messages
+from orca.viz.mcap_read import iter_decoded
 from orca.teleop.mediapipe_hands import HAND_BONES
 
 pytest.importorskip("foxglove")
-
-
-def _decoder(schema):
-    from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
-
-    fds = descriptor_pb2.FileDescriptorSet.FromString(schema.data)
-    pool = descriptor_pool.DescriptorPool()
-    pending = list(fds.file)
-    while pending:  # add files after their dependencies
-        fd = pending.pop(0)
-        try:
-            pool.Add(fd)
-        except TypeError:
-            pending.append(fd)
-    return message_factory.GetMessageClass(pool.FindMessageTypeByName(schema.name))
 
 
 def _read(path):
@@ -37,19 +23,17 @@ def _read(path):
     from mcap.reader import make_reader
 
     out: dict = {}
-    decoders = {}
     with open(path, "rb") as f:
-        for schema, channel, message in make_reader(f).iter_messages():
+        for schema, channel, _ in make_reader(f).iter_messages():
             if channel.message_encoding == "protobuf":
                 assert schema.encoding == "protobuf"
                 sdk = getattr(fm, schema.name.removeprefix("foxglove.")).get_schema()
                 assert schema.name == sdk.name and bytes(schema.data) == bytes(sdk.data)
-                dec = decoders.setdefault(schema.name, _decoder(schema))
-                value = dec.FromString(message.data)
             else:
                 assert channel.message_encoding == "json" and schema.encoding == "jsonschema"
-                value = json.loads(message.data)
-            out.setdefault(channel.topic, (schema, channel, []))[2].append(value)
+            out.setdefault(channel.topic, (schema, channel, []))
+    for topic, _, _, value in iter_decoded(path):  # decoded with the schemas stored in the file
+        out[topic][2].append(value)
     return out
 
 
@@ -143,9 +127,10 @@ def test_jpeg_is_smaller_than_legacy_base64_json(tmp_path):
     assert fox.stat().st_size < legacy.stat().st_size / 2  # each frame once, compressed, versus twice in base64
 
 
-def test_replay_plays_the_new_files(tmp_path):
+@pytest.mark.parametrize("fmt", ["foxglove", "json"])
+def test_replay_plays_the_new_and_the_legacy_files(tmp_path, fmt):
     path = tmp_path / "run.mcap"
-    cfg = compose(["source=synthetic", "sink=mock", "recorder=mcap", f"recorder.path={path}",
+    cfg = compose(["source=synthetic", "sink=mock", "recorder=mcap", f"recorder.path={path}", f"recorder.format={fmt}",
                    "pipeline.deterministic=true", "pipeline.duration_s=1"])  # fmt: skip
     build_pipeline(cfg).run()
     _, hands = read_messages(path, "source.hand")
