@@ -136,18 +136,29 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seconds", type=float, default=10.0)
     ap.add_argument("--only", default=None, help="substring of one configuration's name")
+    ap.add_argument("--rounds", type=int, default=1, help="interleaved rounds; the table shows medians (min-max)")
     args = ap.parse_args()
     print(f"machine: {machine()}")
     print(f"pipeline: synthetic 30 Hz -> keyvector -> mock hand + 2 cameras 224x224 @ 30 Hz, 100 Hz, {args.seconds:g} s\n")
     print("| attached | loop Hz | tick p99 ms | jitter p99 ms | overruns | tap p99 ms | MB/min | client msgs |")
     print("|---|---|---|---|---|---|---|---|")
-    for name, cfg in CONFIGS.items():
-        if args.only and args.only not in name:
-            continue
-        with tempfile.TemporaryDirectory() as d:
-            r = run(cfg, args.seconds, Path(d))
-        print(f"| {name} | {r['rate']:.1f} | {r['tick_p99']:.2f} | {r['jitter_p99']:.2f} | {r['overruns']} | "
-              f"{r['tap_p99']:.3f} | {r['mb_min']:.1f} | {r['client_msgs'] or ''} |", flush=True)  # fmt: skip
+    names = [n for n in CONFIGS if not args.only or args.only in n]
+    results: dict[str, list[dict]] = {n: [] for n in names}
+    for _ in range(args.rounds):  # interleaved, so a burst of load elsewhere hits every configuration alike
+        for name in names:
+            with tempfile.TemporaryDirectory() as d:
+                results[name].append(run(CONFIGS[name], args.seconds, Path(d)))
+
+    def cell(rs: list[dict], key: str, fmt: str) -> str:
+        v = sorted(r[key] for r in rs)
+        med = v[len(v) // 2]
+        return f"{med:{fmt}}" if len(v) == 1 else f"{med:{fmt}} ({v[0]:{fmt}}–{v[-1]:{fmt}})"
+
+    for name in names:
+        rs = results[name]
+        print(f"| {name} | {cell(rs, 'rate', '.1f')} | {cell(rs, 'tick_p99', '.2f')} | {cell(rs, 'jitter_p99', '.2f')} | "
+              f"{cell(rs, 'overruns', 'd')} | {cell(rs, 'tap_p99', '.3f')} | {cell(rs, 'mb_min', '.1f')} | "
+              f"{cell(rs, 'client_msgs', 'd') if rs[0]['client_msgs'] else ''} |", flush=True)  # fmt: skip
 
 
 if __name__ == "__main__":
