@@ -13,9 +13,8 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import subprocess
 import tempfile
-import threading
-import time
 from pathlib import Path
 
 import numpy as np
@@ -57,32 +56,35 @@ class CameraMockSink(MockSink):
         return out
 
 
-def _client(port: int, stop: threading.Event, counts: dict) -> None:
-    from websockets.exceptions import ConnectionClosed
-    from websockets.sync.client import connect
-
-    try:
-        _consume(port, stop, counts, connect)
-    except ConnectionClosed:  # the server stops at the end of the run
-        pass
-
-
-def _consume(port: int, stop: threading.Event, counts: dict, connect) -> None:
-    with connect(f"ws://127.0.0.1:{port}", subprotocols=["foxglove.sdk.v1", "foxglove.websocket.v1"]) as ws:
-        sub = 0
-        while not stop.is_set():
-            try:
-                msg = ws.recv(timeout=0.2)
-            except TimeoutError:
-                continue
+CLIENT = """
+import json, sys
+from websockets.exceptions import ConnectionClosed
+from websockets.sync.client import connect
+n = size = sub = 0
+try:
+    with connect(sys.argv[1], subprotocols=["foxglove.sdk.v1", "foxglove.websocket.v1"]) as ws:
+        while True:
+            msg = ws.recv()
             if isinstance(msg, str):
                 m = json.loads(msg)
                 if m.get("op") == "advertise":
-                    subs = [{"id": (sub := sub + 1), "channelId": c["id"]} for c in m["channels"]]
+                    subs = []
+                    for c in m["channels"]:
+                        sub += 1
+                        subs.append({"id": sub, "channelId": c["id"]})
                     ws.send(json.dumps({"op": "subscribe", "subscriptions": subs}))
             else:
-                counts["messages"] = counts.get("messages", 0) + 1
-                counts["bytes"] = counts.get("bytes", 0) + len(msg)
+                n += 1
+                size += len(msg)
+except ConnectionClosed:
+    pass
+print(n, size)
+"""
+
+
+def _client(port: int) -> subprocess.Popen:
+    """A Foxglove client in a process of its own (as the app is), subscribed to every channel."""
+    return subprocess.Popen([sys.executable, "-c", CLIENT, f"ws://127.0.0.1:{port}"], stdout=subprocess.PIPE, text=True)
 
 
 def run(config: dict, seconds: float, tmp: Path) -> dict:
@@ -98,23 +100,22 @@ def run(config: dict, seconds: float, tmp: Path) -> dict:
         if group in config:
             nodes[group] = make_component(group, config[group], ctx)
     graph = build_graph(nodes, rate_hz=100)
-    stop, counts, th = threading.Event(), {}, None
     sched = Scheduler(graph, 100)
+    client: list[subprocess.Popen] = []
     if "viz" in config and config["viz"]["type"] == "foxglove":
         viz = nodes["viz"]
         orig = viz.start
 
         def start_and_connect():
             orig()
-            nonlocal th
-            th = threading.Thread(target=_client, args=(viz.port, stop, counts), daemon=True)
-            th.start()
+            client.append(_client(viz.port))
 
         viz.start = start_and_connect  # type: ignore[method-assign]
     r = sched.run(duration_s=seconds)
-    stop.set()
-    if th is not None:
-        th.join(2)
+    counts = {}
+    if client:
+        out, _ = client[0].communicate(timeout=20)
+        counts["messages"] = int(out.split()[0]) if out.strip() else 0
     size = sum(p.stat().st_size for p in tmp.rglob("*") if p.is_file())
     taps = [n for n in r.nodes if n.kind == "recorder"]
     return {"rate": r.rate_hz, "tick_p99": r.tick_p99_ms, "jitter_p99": r.jitter_p99_ms, "overruns": r.overruns,

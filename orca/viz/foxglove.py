@@ -50,8 +50,6 @@ class FoxgloveView(Recorder):
         self._channels: dict[str, Any] = {}
         self._worker: Any = None
         self._logs: Any = None
-        self._t0: float | None = None
-        self._wall0 = 0
         self.sent = 0
 
     @property

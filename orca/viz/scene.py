@@ -162,11 +162,6 @@ class HandScene:
         return [Frame(prefix + j.parent, prefix + j.child, tuple(t[i, :3, 3].tolist()), tuple(quats[i].tolist()))
                 for i, j in enumerate(self._moving)]  # type: ignore[arg-type]  # fmt: skip
 
-    def link_poses(self, q: np.ndarray) -> dict[str, np.ndarray]:
-        """Every link's 4x4 pose in the root's frame for ``q`` (for viewers that take world-space geometry)."""
-        poses = self._poses(q)
-        return {lk: poses[i] for i, lk in enumerate(self._order)}
-
     def _poses(self, q: np.ndarray) -> np.ndarray:
         moving = self._moving_transforms(q)
         out = np.empty((len(self._order), 4, 4))

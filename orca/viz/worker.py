@@ -73,6 +73,9 @@ class TapWorker:
                     self.handled += 1
                 except Exception as e:  # noqa: BLE001 - reported by close(); the pipeline keeps running
                     self.error = self.error or e
+                # hand the GIL back between values: the loop thread waits at most one value's work for it,
+                # not the interpreter's whole switch interval (5 ms)
+                time.sleep(0)
             if self._min_period and not self._closing:
                 time.sleep(max(0.0, t_batch + self._min_period - time.monotonic()))
 

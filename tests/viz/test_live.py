@@ -34,6 +34,19 @@ def _values(k: int):
     ]
 
 
+def _rrd_print(path: Path) -> str:
+    import rerun_cli
+
+    cli = Path(rerun_cli.__file__).parent / "rerun"  # the bundled CLI binary (python -m rerun costs seconds)
+    return subprocess.run([str(cli), "rrd", "print", str(path)], capture_output=True, text=True, timeout=60,
+                          env={**os.environ, "RERUN_ANALYTICS": "false"}).stdout  # fmt: skip
+
+
+def _rrd_entities(path: Path) -> set[str]:
+    return {line.split(" - ")[1].strip() for line in _rrd_print(path).splitlines()
+            if line.startswith("Chunk(") and " - " in line}  # fmt: skip
+
+
 def test_foxglove_server_streams_the_scene_to_a_client():
     from websockets.sync.client import connect
 
@@ -91,14 +104,18 @@ def test_rerun_saves_the_scene_beside_a_file_recorder(tmp_path, capsys):
                                 "pipeline.duration_s=0.5"])).run()  # fmt: skip
     assert r.node("viz").extra["logged"] > 0 and mcap.is_file()
     assert f"wrote {rrd}" in capsys.readouterr().err
-    import rerun_cli
-
-    cli = Path(rerun_cli.__file__).parent / "rerun"  # the bundled CLI binary (python -m rerun costs seconds)
-    out = subprocess.run([str(cli), "rrd", "print", str(rrd)], capture_output=True, text=True, timeout=60,
-                         env={**os.environ, "RERUN_ANALYTICS": "false"}).stdout  # fmt: skip
+    out = _rrd_print(rrd)
     for entity, column in [("/hand/state/box", "Boxes3D:centers"), ("/hand/target/cylinder", "Cylinders3D:quaternions"),
                            ("/human/landmarks", "Points3D:positions"), ("/joints/state", "Scalars:scalars")]:  # fmt: skip
         assert any(f"- {entity} -" in line and column in line for line in out.splitlines()), entity
+
+
+def test_live_views_get_the_runs_latencies_once_a_period(tmp_path):
+    rrd = tmp_path / "lat.rrd"
+    r = build_pipeline(compose(["source=poses", "sink=mock", "viz=rerun", "viz.mode=save", f"viz.path={rrd}",
+                                "pipeline.duration_s=1.3", "pipeline.status=false"])).run()  # fmt: skip
+    assert r.ticks > 50
+    assert {"/latency/tick_p99", "/latency/sink"} <= _rrd_entities(rrd)
 
 
 def test_rerun_serves_on_a_port_a_client_reaches():

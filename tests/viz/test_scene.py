@@ -34,6 +34,16 @@ def test_joint_frames_compose_to_the_retargeters_forward_kinematics():
         assert np.allclose(rel[:3, 3], pts[kin.keypoint_names.index(name)], atol=1e-9)
 
 
+def test_visual_poses_are_the_link_frames_times_the_visual_origins():
+    scene = load_scene("right")
+    q = np.linspace(-0.3, 0.9, 17)
+    frames = scene.frames(q)
+    poses = scene.visual_poses(q)
+    for i in (0, len(scene.visuals) // 2, len(scene.visuals) - 1):
+        v = scene.visuals[i]
+        assert np.allclose(poses[i], _compose(scene, frames, v.link) @ v.origin, atol=1e-9)
+
+
 def test_scene_has_every_links_visuals_and_rejects_bad_vectors():
     import pytest
 
