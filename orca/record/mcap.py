@@ -153,6 +153,9 @@ class McapRecorder(Recorder):
 
     def record(self, stream: str, value: Any, t: float) -> None:
         assert self._worker is not None
+        if self._worker.error is not None:  # the writer failed (disk full, ...): stop the run safely now
+            err = self._worker.error
+            raise OrcaError(f"recorder '{self.name}': writing {self.path} failed: {type(err).__name__}: {err}")
         self._worker.put(stream, value, t)
 
     def _write(self, stream: str, value: Any, t: float) -> None:
@@ -194,7 +197,7 @@ class McapRecorder(Recorder):
         if self._logs is not None:
             self._logs.close()
         if self._worker is not None:
-            self._worker.close()
+            self._worker.close(timeout=None)  # everything queued reaches the file before it is finished
         if self._writer is not None:
             self._writer.close()
             extra = f"{self._worker.dropped} dropped" if self._worker is not None and self._worker.dropped else ""

@@ -79,8 +79,8 @@ class TapWorker:
             if self._min_period and not self._closing:
                 time.sleep(max(0.0, t_batch + self._min_period - time.monotonic()))
 
-    def close(self, timeout: float = 10.0) -> None:
-        """Handle what is pending, then stop the thread."""
+    def close(self, timeout: float | None = 10.0) -> None:
+        """Handle what is pending, then stop the thread (``timeout=None``: however long that takes)."""
         with self._cv:
             self._closing = True
             self._cv.notify()

@@ -161,3 +161,22 @@ def test_layout_opens_the_3d_view_cameras_and_plots_on_topics_the_recorder_write
         assert topic in (fm.JOINTS_STATE, fm.JOINTS_TARGET) and field in JOINT_NAMES
     placed = json.dumps(layout["layout"])
     assert all(f'"{p}"' in placed for p in panels)
+
+
+def test_a_failing_writer_stops_the_run_with_one_line(tmp_path):
+    import time
+
+    from orca.core.hand_model import default_hand_model
+    from orca.errors import OrcaError
+
+    rec = McapRecorder(McapConfig(path=str(tmp_path / "f.mcap"), chunk_size=1024),
+                       RunContext(hand=default_hand_model()))  # fmt: skip
+    rec.start()
+    rec._writer._fh.close()  # the file goes away under the writer (a disk error)
+    q = OrcaJointPositions.from_dict({"wrist": 0.1})
+    with pytest.raises(OrcaError, match="writing .*f.mcap failed"):
+        for k in range(200):
+            rec.record("source.joints", q, 0.01 * k)
+            time.sleep(0.005)
+    with pytest.raises(OrcaError, match="failed"):
+        rec.stop()
