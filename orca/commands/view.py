@@ -41,7 +41,7 @@ def register(app: typer.Typer) -> None:
         rec.flush()
         if save is not None:
             rec.disconnect()
-            announce_file("view", save, summary.frames, extra=f"episodes {summary.episodes}")
+            announce_file("view", save, summary.frames, extra=f"episodes {summary.episodes}", unit="frames")
         elif serve:
             print(f"serving {summary.frames} frames at {where}: `rerun --connect {where}` (Ctrl-C stops)",
                   file=sys.stderr)  # fmt: skip

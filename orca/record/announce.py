@@ -21,7 +21,7 @@ def announce(node: str, text: str) -> None:
     sys.stderr.flush()
 
 
-def announce_file(node: str, path: Path, messages: int, *, extra: str = "") -> None:
+def announce_file(node: str, path: Path, messages: int, *, extra: str = "", unit: str = "messages") -> None:
     """The closing line: the file, its message count and its size on disk."""
     size = path.stat().st_size if path.is_file() else 0
-    announce(node, f"wrote {path} ({messages} messages, {human_size(size)}{', ' + extra if extra else ''})")
+    announce(node, f"wrote {path} ({messages} {unit}, {human_size(size)}{', ' + extra if extra else ''})")

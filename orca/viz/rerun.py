@@ -98,7 +98,7 @@ class RerunView(Recorder):
             self.rec.flush()
             if self.config.mode == "save":
                 self.rec.disconnect()
-                announce_file(self.node_name, self.path, self.logged)
+                announce_file(self.node_name, self.path, self.logged, unit="values")
             else:
                 announce(self.node_name, f"Rerun live view done ({self.logged} values logged)")
                 self.rec.disconnect()
