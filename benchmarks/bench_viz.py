@@ -140,7 +140,8 @@ def main() -> None:
     ap.add_argument("--rounds", type=int, default=1, help="interleaved rounds; the table shows medians (min-max)")
     args = ap.parse_args()
     print(f"machine: {machine()}")
-    print(f"pipeline: synthetic 30 Hz -> keyvector -> mock hand + 2 cameras 224x224 @ 30 Hz, 100 Hz, {args.seconds:g} s\n")
+    print(f"pipeline: synthetic 30 Hz -> keyvector -> mock hand + 2 cameras 224x224 @ 30 Hz, 100 Hz, "
+          f"{args.seconds:g} s x {args.rounds} rounds\n")
     print("| attached | loop Hz | tick p99 ms | jitter p99 ms | overruns | tap p99 ms | MB/min | client msgs |")
     print("|---|---|---|---|---|---|---|---|")
     names = [n for n in CONFIGS if not args.only or args.only in n]
@@ -157,7 +158,8 @@ def main() -> None:
 
     for name in names:
         rs = results[name]
-        print(f"| {name} | {cell(rs, 'rate', '.1f')} | {cell(rs, 'tick_p99', '.2f')} | {cell(rs, 'jitter_p99', '.2f')} | "
+        print(f"| {name} | {cell(rs, 'rate', '.1f')} | {cell(rs, 'tick_p99', '.2f')} | "
+              f"{cell(rs, 'jitter_p99', '.2f')} | "
               f"{cell(rs, 'overruns', 'd')} | {cell(rs, 'tap_p99', '.3f')} | {cell(rs, 'mb_min', '.1f')} | "
               f"{cell(rs, 'client_msgs', 'd') if rs[0]['client_msgs'] else ''} |", flush=True)  # fmt: skip
 

@@ -55,8 +55,9 @@ class RerunHand:
                 colors = [GHOST if prefix == "target" else tuple(int(255 * c) for c in v.rgba) for v in vs]
                 path = f"hand/{prefix}/{kind}"
                 if kind == "box":
-                    rec.log(path, rr.Boxes3D.from_fields(half_sizes=[tuple(0.5 * c for c in v.size) for v in vs], colors=colors,
-                                                         fill_mode="solid"), static=True)  # fmt: skip
+                    half = [tuple(0.5 * c for c in v.size) for v in vs]  # URDF boxes give full extents
+                    rec.log(path, rr.Boxes3D.from_fields(half_sizes=half, colors=colors, fill_mode="solid"),
+                            static=True)  # fmt: skip
                 elif kind == "cylinder":
                     rec.log(path, rr.Cylinders3D.from_fields(lengths=[v.size[2] for v in vs],
                             radii=[v.size[0] for v in vs], colors=colors, fill_mode="solid"), static=True)  # fmt: skip

@@ -105,8 +105,10 @@ def test_rerun_saves_the_scene_beside_a_file_recorder(tmp_path, capsys):
     assert r.node("viz").extra["logged"] > 0 and mcap.is_file()
     assert f"wrote {rrd}" in capsys.readouterr().err
     out = _rrd_print(rrd)
-    for entity, column in [("/hand/state/box", "Boxes3D:centers"), ("/hand/target/cylinder", "Cylinders3D:quaternions"),
-                           ("/human/landmarks", "Points3D:positions"), ("/joints/state", "Scalars:scalars")]:  # fmt: skip
+    for entity, column in [("/hand/state/box", "Boxes3D:centers"),
+                           ("/hand/target/cylinder", "Cylinders3D:quaternions"),
+                           ("/human/landmarks", "Points3D:positions"),
+                           ("/joints/state", "Scalars:scalars")]:  # fmt: skip
         assert any(f"- {entity} -" in line and column in line for line in out.splitlines()), entity
 
 
