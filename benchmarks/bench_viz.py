@@ -119,7 +119,9 @@ def run(config: dict, seconds: float, tmp: Path) -> dict:
     size = sum(p.stat().st_size for p in tmp.rglob("*") if p.is_file())
     taps = [n for n in r.nodes if n.kind == "recorder"]
     return {"rate": r.rate_hz, "tick_p99": r.tick_p99_ms, "jitter_p99": r.jitter_p99_ms, "overruns": r.overruns,
-            "tap_p99": max((n.p99_ms for n in taps), default=0.0), "mb_min": size / 1e6 / r.duration_s * 60,
+            "tap_p99": max((n.p99_ms for n in taps), default=0.0),
+            "cpu_pct": 100 * sum(n.extra.get("worker_cpu_s", 0.0) for n in taps) / max(r.duration_s, 1e-9),
+            "mb_min": size / 1e6 / r.duration_s * 60,
             "client_msgs": counts.get("messages", 0)}  # fmt: skip
 
 
@@ -142,8 +144,9 @@ def main() -> None:
     print(f"machine: {machine()}")
     print(f"pipeline: synthetic 30 Hz -> keyvector -> mock hand + 2 cameras 224x224 @ 30 Hz, 100 Hz, "
           f"{args.seconds:g} s x {args.rounds} rounds\n")
-    print("| attached | loop Hz | tick p99 ms | jitter p99 ms | overruns | tap p99 ms | MB/min | client msgs |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| attached | loop Hz | tick p99 ms | jitter p99 ms | overruns | tap p99 ms | writer/view CPU % of a core "
+          "| MB/min | client msgs |")
+    print("|---|---|---|---|---|---|---|---|---|")
     names = [n for n in CONFIGS if not args.only or args.only in n]
     results: dict[str, list[dict]] = {n: [] for n in names}
     for _ in range(args.rounds):  # interleaved, so a burst of load elsewhere hits every configuration alike
@@ -160,7 +163,8 @@ def main() -> None:
         rs = results[name]
         print(f"| {name} | {cell(rs, 'rate', '.1f')} | {cell(rs, 'tick_p99', '.2f')} | "
               f"{cell(rs, 'jitter_p99', '.2f')} | "
-              f"{cell(rs, 'overruns', 'd')} | {cell(rs, 'tap_p99', '.3f')} | {cell(rs, 'mb_min', '.1f')} | "
+              f"{cell(rs, 'overruns', 'd')} | {cell(rs, 'tap_p99', '.3f')} | {cell(rs, 'cpu_pct', '.1f')} | "
+              f"{cell(rs, 'mb_min', '.1f')} | "
               f"{cell(rs, 'client_msgs', 'd') if rs[0]['client_msgs'] else ''} |", flush=True)  # fmt: skip
 
 

@@ -211,6 +211,7 @@ class McapRecorder(Recorder):
         out = {"messages": float(w.messages if w else 0), "MB": (w.bytes if w else 0) / 1e6}
         if self._worker is not None:
             out["dropped"] = float(self._worker.dropped)
+            out["worker_cpu_s"] = float(self._worker.cpu_s)
         return out
 
 

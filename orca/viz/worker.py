@@ -30,6 +30,8 @@ class TapWorker:
         self._closing = False
         self.dropped = 0
         self.handled = 0
+        #: CPU seconds this thread spent handling values (what the view costs, whatever the machine's load)
+        self.cpu_s = 0.0
         self.error: BaseException | None = None
         self._thread = threading.Thread(target=self._run, name=name, daemon=True)
         self._thread.start()
@@ -68,11 +70,13 @@ class TapWorker:
                 if not items and self._closing:
                     return
             for stream, value, t in items:
+                c0 = time.thread_time()
                 try:
                     self._handle(stream, value, t)
                     self.handled += 1
                 except Exception as e:  # noqa: BLE001 - reported by close(); the pipeline keeps running
                     self.error = self.error or e
+                self.cpu_s += time.thread_time() - c0
                 # hand the GIL back between values: the loop thread waits at most one value's work for it,
                 # not the interpreter's whole switch interval (5 ms)
                 time.sleep(0)
