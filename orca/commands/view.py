@@ -13,11 +13,11 @@ def register(app: typer.Typer) -> None:
         dataset: Path = typer.Argument(..., help="the dataset root (holds meta/info.json)"),
         episode: list[int] = typer.Option(None, "--episode", "-e", help="episode index (repeatable); default all"),
         save: Path = typer.Option(None, "--save", help="write a .rrd instead of opening a viewer"),
-        serve: bool = typer.Option(False, "--serve", help="serve over gRPC on this machine for `rerun --connect`"),
+        connect: str = typer.Option(None, "--connect", help="stream to a running viewer, e.g. "
+                                    "rerun+http://127.0.0.1:9876/proxy"),
         side: str = typer.Option("right", "--side", help="which hand model to pose (right, left)"),
     ) -> None:
         """Show a dataset's episodes in Rerun: the hand posed from observation.state (solid) and action (ghost)."""
-        import sys
         import time
 
         import rerun as rr
@@ -31,8 +31,9 @@ def register(app: typer.Typer) -> None:
             save.parent.mkdir(parents=True, exist_ok=True)
             rec.save(str(save))
             where = str(save)
-        elif serve:
-            where = rec.serve_grpc()
+        elif connect:
+            rec.connect_grpc(connect)
+            where = connect
         else:
             rec.spawn(connect=True)
             where = "a Rerun viewer"
@@ -42,11 +43,5 @@ def register(app: typer.Typer) -> None:
         if save is not None:
             rec.disconnect()
             announce_file("view", save, summary.frames, extra=f"episodes {summary.episodes}", unit="frames")
-        elif serve:
-            print(f"serving {summary.frames} frames at {where}: `rerun --connect {where}` (Ctrl-C stops)",
-                  file=sys.stderr)  # fmt: skip
-            try:
-                while True:
-                    time.sleep(1)
-            except KeyboardInterrupt:
-                pass
+        else:
+            rec.disconnect()

@@ -1,4 +1,8 @@
-"""Live view ``viz=rerun``: the Rerun SDK, spawning a viewer, serving gRPC for ``rerun --connect``, or saving a .rrd.
+"""Live view ``viz=rerun``: the Rerun SDK, spawning a viewer, streaming to a running one, or saving a .rrd.
+
+No ``serve`` mode: the SDK's gRPC server binds every interface without authentication (rerun-sdk 0.46 has no
+bind address), and orca's servers bind to loopback only.  To watch from another machine, run the viewer there
+(``rerun``) and tunnel its port: ``ssh -R 9876:127.0.0.1:9876 robot``, then ``viz.mode=connect``.
 
 The same picture as the Foxglove view (:mod:`orca.viz.rerun_log`): the hand posed from the measured state and
 the commanded target (ghost), landmarks beside it, cameras, joints and per-node latency on the ``time``
@@ -21,11 +25,11 @@ from orca.record.announce import announce, announce_file
 
 
 class RerunViewConfig(ComponentConfig):
-    mode: str = Field("spawn", pattern="^(spawn|serve|save)$",
-                      description="spawn a viewer, serve gRPC (rerun --connect <url>), or save a .rrd")  # fmt: skip
+    mode: str = Field("spawn", pattern="^(spawn|connect|save)$",
+                      description="spawn a viewer, connect to a running viewer (url), or save a .rrd")  # fmt: skip
     path: str | None = Field(None, description="save: the .rrd; default <pipeline.output_dir>/orca-<time>.rrd")
-    grpc_port: int = Field(9876, ge=0, le=65535, description="serve: 0 = any free port")
-    memory_limit: str = Field("1GiB", description="serve: data kept for viewers that connect late")
+    url: str = Field("rerun+http://127.0.0.1:9876/proxy", description="connect: the viewer's gRPC address")
+    memory_limit: str = Field("75%", description="spawn: the viewer's memory limit")
     jpeg_quality: int = Field(80, ge=1, le=100)
     max_hz: float = Field(30.0, gt=0)
     ghost: bool = True
@@ -61,12 +65,12 @@ class RerunView(Recorder):
                 self.path.parent.mkdir(parents=True, exist_ok=True)
                 self.rec.save(str(self.path))
                 where = f"writing {self.path} (open with: rerun {self.path})"
-            elif mode == "serve":
-                self.url = self.rec.serve_grpc(grpc_port=self.config.grpc_port,
-                                               server_memory_limit=self.config.memory_limit)  # fmt: skip
-                where = f"Rerun live view served at {self.url} (view with: rerun --connect {self.url})"
+            elif mode == "connect":
+                self.url = self.config.url
+                self.rec.connect_grpc(self.url)
+                where = f"Rerun live view streaming to the viewer at {self.url}"
             else:
-                self.rec.spawn(connect=True)
+                self.rec.spawn(connect=True, memory_limit=self.config.memory_limit)
                 where = "Rerun viewer spawned"
         except Exception as e:  # noqa: BLE001 - the SDK raises several types
             raise OrcaError(f"viz.mode={mode}: Rerun could not start ({e}): try viz.mode=save") from None
@@ -95,7 +99,10 @@ class RerunView(Recorder):
         if self._worker is not None:
             self._worker.close(timeout=5.0)
         if self.rec is not None:
-            self.rec.flush()
+            try:
+                self.rec.flush()
+            except RuntimeError as e:  # the viewer went away: the run itself is fine
+                announce(self.node_name, f"Rerun viewer connection lost ({e})")
             if self.config.mode == "save":
                 self.rec.disconnect()
                 announce_file(self.node_name, self.path, self.logged, unit="values")

@@ -115,25 +115,32 @@ def test_rerun_saves_the_scene_beside_a_file_recorder(tmp_path, capsys):
 def test_live_views_get_the_runs_latencies_once_a_period(tmp_path):
     rrd = tmp_path / "lat.rrd"
     r = build_pipeline(compose(["source=poses", "sink=mock", "viz=rerun", "viz.mode=save", f"viz.path={rrd}",
-                                "pipeline.duration_s=1.3", "pipeline.status=false"])).run()  # fmt: skip
-    assert r.ticks > 50
+                                "pipeline.duration_s=2.5", "pipeline.status=false"])).run()  # fmt: skip
+    assert r.ticks > 20  # the report reaches the view once a second (status period)
     assert {"/latency/tick_p99", "/latency/sink"} <= _rrd_entities(rrd)
 
 
-def test_rerun_serves_on_a_port_a_client_reaches():
+def test_rerun_streams_to_a_viewer_on_loopback():
+    """mode=connect dials the viewer's address: a listener standing in for the viewer sees the connection."""
     from orca.viz.rerun import RerunView, RerunViewConfig
 
-    view = RerunView(RerunViewConfig(mode="serve", grpc_port=0), RunContext(hand=default_hand_model()))
-    view.node_name = "viz"
-    view.start()
-    try:
-        for k in range(3):
-            for stream, v in _values(k):
-                view.record(stream, v, 0.01 * k)
-        assert view.url.startswith("rerun+http://")
-        port = int(view.url.rsplit(":", 1)[1].split("/")[0])
-        with socket.create_connection(("127.0.0.1", port), timeout=5):
-            pass
-    finally:
-        view.stop()
+    with socket.socket() as srv:
+        srv.bind(("127.0.0.1", 0))
+        srv.listen(1)
+        srv.settimeout(10)
+        port = srv.getsockname()[1]
+        view = RerunView(RerunViewConfig(mode="connect", url=f"rerun+http://127.0.0.1:{port}/proxy"),
+                         RunContext(hand=default_hand_model()))  # fmt: skip
+        view.node_name = "viz"
+        view.start()
+        try:
+            for k in range(3):
+                for stream, v in _values(k):
+                    view.record(stream, v, 0.01 * k)
+            conn, _ = srv.accept()
+            conn.settimeout(10)
+            assert conn.recv(64)  # the client speaks first (HTTP/2 preface)
+            conn.close()  # the "viewer" goes away mid-run: stopping must still succeed
+        finally:
+            view.stop()
     assert view.stats()["logged"] > 0
