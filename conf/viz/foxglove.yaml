@@ -7,3 +7,4 @@ port: 8765           # 0 = any free port (printed at start)
 image_format: jpeg   # jpeg | png
 jpeg_quality: 80
 max_hz: 30           # views per second at most; the newest value of each stream wins
+ghost: true          # draw the commanded target as a translucent second hand

@@ -7,3 +7,4 @@ url: rerun+http://127.0.0.1:9876/proxy   # connect: the viewer's address (tunnel
 memory_limit: 75%    # spawn: the viewer's memory limit
 jpeg_quality: 80
 max_hz: 30
+ghost: true          # draw the commanded target as a translucent second hand

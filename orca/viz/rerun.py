@@ -32,7 +32,7 @@ class RerunViewConfig(ComponentConfig):
     memory_limit: str = Field("75%", description="spawn: the viewer's memory limit")
     jpeg_quality: int = Field(80, ge=1, le=100)
     max_hz: float = Field(30.0, gt=0)
-    ghost: bool = True
+    ghost: bool = Field(True, description="draw the commanded target as a translucent second hand")
 
 
 @register("recorder", "rerun")

@@ -15,7 +15,7 @@ from omegaconf import OmegaConf
 from orca.pipeline.registry import get
 from orca.paths import conf_dir
 
-GROUPS = {"source": "source", "retargeter": "retargeter", "sink": "sink", "recorder": "recorder"}
+GROUPS = {"source": "source", "retargeter": "retargeter", "sink": "sink", "recorder": "recorder", "viz": "recorder"}
 
 
 def _yamls() -> list[tuple[str, Path]]:
