@@ -2,7 +2,21 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import Any
+
 import typer
+
+
+def quest_config(overrides: Sequence[str]) -> Any:
+    """The validated ``source=quest`` config that ``overrides`` (``source.host=…`` and the rest) describe."""
+    from orca.config import compose, to_dict, validate_component_config
+    from orca.sources.quest import QuestSource
+
+    cfg = compose(["source=quest", *overrides])
+    params = to_dict(cfg.source)
+    params.pop("type", None)
+    return validate_component_config("source", QuestSource, params)
 
 
 def register(app: typer.Typer) -> None:
@@ -34,10 +48,9 @@ def register(app: typer.Typer) -> None:
         else:
             overrides.append(f"source.port={port}")
         print(adb_reverse(port) if adb else "adb reverse skipped (--no-adb)", file=sys.stderr)
-        if port:  # (port 0 = any free port: check_link prints the one it got)
-            print(f"open http://localhost:{port}/ in the Quest Browser and press Start", file=sys.stderr)
+        # the source prints the page's URL (its scheme, the port it got and the session token) once it listens
         if check:
-            check_link(port=port, duration_s=duration)
+            check_link(config=quest_config(overrides), duration_s=duration)
             return
         from orca.runner import run_from_overrides
 

@@ -1,12 +1,13 @@
 """Source ``quest``: Meta Quest hand tracking through the WebXR page orca serves (no app to install).
 
-Start ``orca run source=quest …`` (or ``orca quest`` to set up ``adb reverse`` and print the URL), open
-``http://localhost:8765`` in the Quest Browser and press Start.  Frames arrive over a WebSocket; the newest frame
+Start ``orca run source=quest …`` (or ``orca quest`` to set up ``adb reverse`` first), open the URL it prints
+(``http://localhost:8765/?token=…``, also shown as a QR code) in the Quest Browser and press Start.  Frames arrive over a WebSocket; the newest frame
 of the requested hand is published, late or bad ones are dropped and counted (see :mod:`orca.teleop.webxr`).
 """
 
 from __future__ import annotations
 
+import sys
 from typing import Literal
 
 from pydantic import Field
@@ -25,6 +26,10 @@ class QuestConfig(ComponentConfig):
     max_message_bytes: int = Field(64 * 1024, ge=1024, description="close connections that send larger messages")
     certfile: str | None = Field(None, description="PEM certificate: serve https/wss (Wi-Fi headsets need it)")
     keyfile: str | None = Field(None, description="its private key (PEM), if not inside certfile")
+    token: str | None = Field(None, min_length=8, description="session token clients must send (None = a fresh random one)")
+    insecure: bool = Field(False, description="allow a non-loopback host without TLS (the token travels in clear text)")
+    allowed_origins: list[str] = Field(default_factory=list, description="web origins besides the page's own that may open /ws")
+    show_url: bool = Field(True, description="print the URL (with its token) and a QR code of it when the server starts")
 
 
 @register("source", "quest")
@@ -50,12 +55,25 @@ class QuestSource(StreamSource):
             monotonic=self.ctx.now,
             certfile=self.config.certfile,
             keyfile=self.config.keyfile,
+            token=self.config.token,
+            insecure=self.config.insecure,
+            allowed_origins=tuple(self.config.allowed_origins),
         )
         self.server.start()
+        if self.config.show_url:
+            from orca.teleop.qr import terminal_qr
+
+            print(f"open {self.url} in the Quest Browser and press Start", file=sys.stderr)
+            print(terminal_qr(self.url), file=sys.stderr, flush=True)
 
     @property
     def url(self) -> str:
+        """The page's address with the session token (what the operator opens)."""
         return self.server.url
+
+    @property
+    def ws_url(self) -> str:
+        return self.server.ws_url
 
     def stop(self) -> None:
         super().stop()

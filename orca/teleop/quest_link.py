@@ -6,6 +6,7 @@ import shutil
 import subprocess
 import sys
 import time
+from typing import Any
 
 
 def adb_reverse(port: int, adb: str | None = None) -> str:
@@ -24,16 +25,15 @@ def adb_reverse(port: int, adb: str | None = None) -> str:
     return f"adb reverse tcp:{port} tcp:{port} set: the headset reaches this machine as localhost:{port}"
 
 
-def check_link(port: int = 8765, host: str = "127.0.0.1", duration_s: float | None = None) -> dict[str, float]:
-    """Serve the page and print, once a second, how many frames arrive (no retargeter, no hand)."""
+def check_link(config: Any = None, duration_s: float | None = None) -> dict[str, float]:
+    """Serve the page as ``config`` (a ``QuestSource.Config``) says and print, once a second, how many frames
+    arrive (no retargeter, no hand).  The source prints the URL to open, with its token."""
     from orca.core.hand_model import default_hand_model
     from orca.pipeline.component import RunContext
     from orca.sources.quest import QuestSource
 
-    src = QuestSource(QuestSource.Config(host=host, port=port), RunContext(hand=default_hand_model()))
+    src = QuestSource(config or QuestSource.Config(), RunContext(hand=default_hand_model()))
     src.start()
-    if port == 0:
-        print(f"open {src.url} in the Quest Browser and press Start", file=sys.stderr)
     t0 = last = time.monotonic()
     n = 0
     try:
@@ -43,7 +43,7 @@ def check_link(port: int = 8765, host: str = "127.0.0.1", duration_s: float | No
             now = time.monotonic()
             if now - last >= 1.0:
                 s = src.stats()
-                sys.stderr.write(f"\rquest link | {n / (now - last):5.1f} Hz right hand | connections "
+                sys.stderr.write(f"\rquest link | {n / (now - last):5.1f} Hz {src.config.hand} hand | connections "
                                  f"{s.get('connections', 0):.0f} | dropped {s['dropped']:.0f}\x1b[K")  # fmt: skip
                 sys.stderr.flush()
                 n, last = 0, now

@@ -5,13 +5,22 @@
 ``POST /log`` takes the page's error reports (counted, printed once each), ``GET /status`` returns the counters
 as JSON.  It binds 127.0.0.1 by default: with ``adb reverse tcp:PORT tcp:PORT`` the headset reaches it as
 ``http://localhost:PORT``, a secure context, so WebXR works with no certificate.
+
+Anything that can reach the port could drive the hand, so every request but the page itself carries the
+session token (``?token=``, in the URL :attr:`QuestServer.url` prints), compared in constant time; a WebSocket
+opened by a web page must come from the page's own origin (a page on another site in the headset's or the PC's
+browser sends its own ``Origin``); and a non-loopback interface needs TLS (the token would travel in clear text
+on the network) unless ``insecure=True`` says the operator accepts that.
 """
 
 from __future__ import annotations
 
 import asyncio
 import contextlib
+import hmac
+import ipaddress
 import json
+import secrets
 import sys
 import threading
 import time
@@ -26,6 +35,27 @@ from orca.teleop.webxr import EpochCounter, TelemetryDecoder
 
 STATIC_FILES = {"/": "index.html", "/index.html": "index.html", "/app.js": "app.js", "/style.css": "style.css"}
 _CONTENT_TYPES = {".html": "text/html", ".js": "text/javascript", ".css": "text/css"}
+LOG_LEVELS = ("debug", "info", "warn", "error")  # /log counts these; anything else counts as client_other
+
+
+def is_loopback(host: str) -> bool:
+    """True for an interface only this machine reaches (127.0.0.0/8, ::1, localhost)."""
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host.strip("[]")).is_loopback
+    except ValueError:
+        return False  # a host name other than localhost: it may resolve to anything
+
+
+def check_exposure(host: str, tls: bool, insecure: bool, *, key: str = "source") -> None:
+    """Refuse to serve a non-loopback interface in clear text unless ``insecure`` says so (one line, the fix)."""
+    if not is_loopback(host) and not tls and not insecure:
+        raise OrcaError(
+            f"{key}.host={host} without TLS would send the session token and the hand stream in clear text to the "
+            f"network: pass {key}.certfile=... (and {key}.keyfile=...), keep {key}.host=127.0.0.1 with adb reverse, "
+            f"or accept the risk with {key}.insecure=true"
+        )
 
 
 def web_dir() -> Path:
@@ -49,8 +79,14 @@ class QuestServer:
         monotonic: Callable[[], float] = time.monotonic,
         certfile: str | None = None,
         keyfile: str | None = None,
+        token: str | None = None,
+        insecure: bool = False,
+        allowed_origins: tuple[str, ...] = (),
     ) -> None:
         self.on_frame = on_frame
+        self.token = token or secrets.token_urlsafe(16)  # a fresh one per session unless the caller fixes it
+        self.insecure = insecure
+        self.allowed_origins = tuple(o.rstrip("/") for o in allowed_origins)
         self.monotonic = monotonic
         self.certfile, self.keyfile = certfile, keyfile
         self.host, self.port = host, port
@@ -69,12 +105,30 @@ class QuestServer:
         self.last_decoder: TelemetryDecoder | None = None  # the newest connection's (its clock offset is a stat)
 
     @property
-    def url(self) -> str:
+    def base_url(self) -> str:
+        """The page's address without the token (``http(s)://host:port/``)."""
         host = "localhost" if self.host in ("127.0.0.1", "0.0.0.0", "::", "") else self.host
+        if ":" in host and not host.startswith("["):
+            host = f"[{host}]"
         return f"{'https' if self.certfile else 'http'}://{host}:{self.port}/"
+
+    @property
+    def url(self) -> str:
+        """The page's address with the session token: what the operator opens in the headset."""
+        return f"{self.base_url}?token={self.token}"
+
+    @property
+    def ws_url(self) -> str:
+        """The telemetry WebSocket's address with the token (``ws://`` or ``wss://``, as the page's scheme)."""
+        return self.endpoint("ws").replace("http", "ws", 1)
+
+    def endpoint(self, path: str) -> str:
+        """``/status``, ``/log`` or ``/ws`` with the token."""
+        return f"{self.base_url}{path}?token={self.token}"
 
     # --- lifecycle ------------------------------------------------------------------------------------------
     def start(self, timeout: float = 10.0) -> None:
+        check_exposure(self.host, bool(self.certfile), self.insecure)
         self._thread = threading.Thread(target=self._run, name=f"orca-{self.source}-server", daemon=True)
         self._thread.start()
         if not self._ready.wait(timeout):
@@ -145,6 +199,23 @@ class QuestServer:
             raise OrcaError(f"cannot load source.certfile/keyfile ({e}): pass a PEM certificate and its key") from None
         return ctx
 
+    # --- checks ---------------------------------------------------------------------------------------------
+    def _refusal(self, request, *, websocket: bool = False):
+        """None when the request may go on, else the 403 to answer (counted under ``refused_<why>``)."""
+        from aiohttp import web
+
+        given = request.query.get("token", "")
+        if not hmac.compare_digest(given.encode(), self.token.encode()):
+            self.counters.add("refused_token")
+            return web.Response(status=403, text="missing or wrong token: open the URL `orca quest` printed")
+        origin = request.headers.get("Origin")
+        if websocket and origin is not None:
+            own = f"{request.scheme}://{request.host}"
+            if origin.rstrip("/") != own and origin.rstrip("/") not in self.allowed_origins:
+                self.counters.add("refused_origin")
+                return web.Response(status=403, text=f"origin {origin[:100]} may not open this WebSocket")
+        return None
+
     # --- handlers -------------------------------------------------------------------------------------------
     async def _static(self, request):
         from aiohttp import web
@@ -160,14 +231,19 @@ class QuestServer:
     async def _status(self, request):
         from aiohttp import web
 
+        if (refused := self._refusal(request)) is not None:
+            return refused
         return web.json_response({"source": self.source, "epoch": self.epochs.value, **self.counters.snapshot()})
 
     async def _log(self, request):
         from aiohttp import web
 
+        if (refused := self._refusal(request)) is not None:
+            return refused
         try:
             body = await request.json(loads=json.loads)
-            level = str(body.get("level", "info"))[:16]
+            level = str(body.get("level", "info"))
+            level = level if level in LOG_LEVELS else "other"  # a counter per level name would grow without bound
             message = str(body.get("message", ""))[:500]
         except Exception:
             self.counters.drop("bad_log")
@@ -181,6 +257,8 @@ class QuestServer:
     async def _ws(self, request):
         from aiohttp import WSMsgType, web
 
+        if (refused := self._refusal(request, websocket=True)) is not None:
+            return refused
         ws = web.WebSocketResponse(heartbeat=10.0, max_msg_size=self.max_message_bytes)
         await ws.prepare(request)
         self._sockets.add(ws)

@@ -43,7 +43,7 @@ def test_orca_quest_check_serves_the_page(tmp_path):
                        env=env, capture_output=True, text=True, timeout=60)  # fmt: skip
     assert p.returncode == 0, p.stderr
     assert "adb reverse tcp:0 tcp:0 set" in p.stderr
-    assert re.search(r"open http://localhost:[1-9]\d*/ in the Quest Browser", p.stderr), p.stderr
+    assert re.search(r"open http://localhost:[1-9]\d*/\?token=[\w-]{16,} in the Quest Browser", p.stderr), p.stderr
     assert "quest link |" in p.stderr  # the once-a-second status line
     assert (tmp_path / "adb.log").is_file()
 
@@ -103,14 +103,14 @@ def test_orca_run_quest_keyvector_mock_with_a_websocket_client():
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
-    p = _orca_run(["source=quest", f"source.port={port}", "retargeter=keyvector", "sink=mock",
-                   "pipeline.duration_s=null"])  # fmt: skip
+    p = _orca_run(["source=quest", f"source.port={port}", "source.token=test-token-1234", "retargeter=keyvector",
+                   "sink=mock", "pipeline.duration_s=null"])  # fmt: skip
 
     async def operator():
         async with aiohttp.ClientSession() as session:
             for _ in range(600):  # wait for the pipeline to listen (start-up takes a few seconds)
                 try:
-                    ws = await session.ws_connect(f"http://127.0.0.1:{port}/ws")
+                    ws = await session.ws_connect(f"http://127.0.0.1:{port}/ws?token=test-token-1234")
                     break
                 except aiohttp.ClientError:
                     await asyncio.sleep(0.1)

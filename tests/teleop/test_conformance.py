@@ -29,7 +29,7 @@ TELEOP_SOURCES = ("webcam", "video", "quest", "quest_hts", "manus", "grpc")
 
 def _feed_quest(src):
     async def go():
-        async with aiohttp.ClientSession() as s, s.ws_connect(src.url + "ws") as ws:
+        async with aiohttp.ClientSession() as s, s.ws_connect(src.ws_url) as ws:
             await ws.send_str(webxr_message(T))
             await asyncio.sleep(0.05)
 

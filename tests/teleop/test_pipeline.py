@@ -26,7 +26,7 @@ def test_quest_session_with_bad_input_keeps_running_and_holds_the_last_command()
 
     async def operator():
         async with aiohttp.ClientSession() as s:
-            async with s.ws_connect(src.url + "ws") as ws:
+            async with s.ws_connect(src.ws_url) as ws:
                 for i in range(90):  # one second of a 90 Hz session
                     await ws.send_str(webxr_message(i / 90, seq=i))
                     await asyncio.sleep(1 / 90)

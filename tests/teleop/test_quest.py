@@ -28,7 +28,7 @@ def quest(ctx):
 
 def _send(url: str, messages: list, *, period: float = 0.0, binary: bytes | None = None) -> None:
     async def go():
-        async with aiohttp.ClientSession() as s, s.ws_connect(url + "ws") as ws:
+        async with aiohttp.ClientSession() as s, s.ws_connect(url) as ws:
             for m in messages:
                 await ws.send_str(m)
                 if period:
@@ -44,15 +44,15 @@ def test_page_and_status_are_served_uncached(quest):
     async def go():
         async with aiohttp.ClientSession() as s:
             for path, kind in (("", "text/html"), ("app.js", "text/javascript"), ("style.css", "text/css")):
-                async with s.get(quest.url + path) as r:
+                async with s.get(quest.server.base_url + path) as r:
                     assert r.status == 200 and r.content_type == kind
                     assert r.headers["Cache-Control"] == "no-store"
-            async with s.get(quest.url + "status") as r:
+            async with s.get(quest.server.endpoint("status")) as r:
                 body = await r.json()
                 assert body["source"] == "quest" and body["dropped"] == 0
-            async with s.post(quest.url + "log", json={"level": "error", "message": "boom"}) as r:
+            async with s.post(quest.server.endpoint("log"), json={"level": "error", "message": "boom"}) as r:
                 assert r.status == 204
-            async with s.post(quest.url + "log", data=b"not json") as r:
+            async with s.post(quest.server.endpoint("log"), data=b"not json") as r:
                 assert r.status == 400
 
     asyncio.run(go())
@@ -61,7 +61,7 @@ def test_page_and_status_are_served_uncached(quest):
 
 def test_telemetry_becomes_handframes_with_wrist_pose(quest):
     t = 0.37
-    _send(quest.url, [webxr_message(t, sides=("right", "left"))])
+    _send(quest.ws_url, [webxr_message(t, sides=("right", "left"))])
     (frame,) = read_until(quest, 1)
     check_hand_frame(frame, source="quest", wrist_pose=True, now_wall=time.time())
     joints, m = OperatorHand("right").world_25(t)
@@ -78,7 +78,7 @@ def test_telemetry_becomes_handframes_with_wrist_pose(quest):
 
 def test_a_stream_keeps_only_the_newest_frame(quest):
     msgs = [webxr_message(i / 90, seq=i) for i in range(45)]
-    _send(quest.url, msgs)
+    _send(quest.ws_url, msgs)
     assert wait_for(lambda: quest.stats().get("frames", 0) == 45)
     frames = read_until(quest, 1)
     newest = OperatorHand("right").world_25(44 / 90)[1][:3, 3]
@@ -89,19 +89,19 @@ def test_a_stream_keeps_only_the_newest_frame(quest):
 
 def test_session_change_and_recenter_bump_the_epoch(quest):
     wall = time.time() * 1000
-    _send(quest.url, [webxr_message(0.0, session_epoch=11, client_wall_ms=wall)])
+    _send(quest.ws_url, [webxr_message(0.0, session_epoch=11, client_wall_ms=wall)])
     assert read_until(quest, 1)[0].epoch == 0
     recenter = json.dumps({"type": "event", "v": 1, "event": "recenter", "session_epoch": 11, "client_wall_ms": wall})
-    _send(quest.url, [recenter, webxr_message(0.1, session_epoch=11)])
+    _send(quest.ws_url, [recenter, webxr_message(0.1, session_epoch=11)])
     assert read_until(quest, 1)[0].epoch == 1
-    _send(quest.url, [webxr_message(0.0, session_epoch=12)])  # a new XR session, its clock restarting at 0
+    _send(quest.ws_url, [webxr_message(0.0, session_epoch=12)])  # a new XR session, its clock restarting at 0
     assert read_until(quest, 1)[0].epoch == 2
     assert quest.stats()["event_recenter"] == 1
 
 
 def test_out_of_order_and_late_frames_are_dropped(quest):
     now = time.time() * 1000
-    _send(quest.url, [
+    _send(quest.ws_url, [
         webxr_message(1.0, client_wall_ms=now),
         webxr_message(0.5, client_wall_ms=now + 1),           # older XR time within the same session
         webxr_message(1.0, client_wall_ms=now + 2),           # duplicate
@@ -122,7 +122,7 @@ def test_bad_input_is_dropped_and_counted_and_the_server_keeps_serving(quest):
     bad_side = dict(good, timestamp_ms=700.0, hands={"middle": good["hands"]["right"]})
     collapsed = json.loads(webxr_message(0.8))
     collapsed["hands"]["right"]["joints"] = [[0.1, 1.0, -0.3]] * 25
-    _send(quest.url, [
+    _send(quest.ws_url, [
         "{not json", "[]", '{"type": 3}', json.dumps({"type": "telemetry", "v": 2}), json.dumps({"type": "gossip"}),
         nan_text, json.dumps(short), json.dumps(null_joint), json.dumps(flat), json.dumps(bad_side),
         json.dumps(collapsed), json.dumps({"type": "event", "v": 1, "event": "explode"}),
@@ -133,7 +133,7 @@ def test_bad_input_is_dropped_and_counted_and_the_server_keeps_serving(quest):
     assert s["dropped_nan"] == 1 and s["dropped_shape"] == 2 and s["dropped_degenerate"] == 1
     assert s["dropped_unknown_event"] == 1 and s["dropped_binary"] == 1
     assert s.get("frames", 0) == 0
-    _send(quest.url, [webxr_message(2.0, session_epoch=99)])  # and it still works
+    _send(quest.ws_url, [webxr_message(2.0, session_epoch=99)])  # and it still works
     check_hand_frame(read_until(quest, 1)[0])
 
 
@@ -141,10 +141,10 @@ def test_oversize_messages_and_floods_are_refused(ctx):
     src = QuestSource(QuestSource.Config(port=0, max_message_bytes=4096, max_rate_hz=50), ctx)
     src.start()
     try:
-        _send(src.url, ["x" * 10_000])
+        _send(src.ws_url, ["x" * 10_000])
         assert wait_for(lambda: src.stats().get("disconnects", 0) >= 1)
         t0 = time.time() * 1000
-        _send(src.url, [webxr_message(i / 1000, seq=i, client_wall_ms=t0 + i) for i in range(300)])
+        _send(src.ws_url, [webxr_message(i / 1000, seq=i, client_wall_ms=t0 + i) for i in range(300)])
         assert wait_for(lambda: src.stats().get("messages", 0) + src.stats().get("dropped_flood", 0) >= 300)
         s = src.stats()
         assert s["dropped_flood"] > 200 and s["frames"] < 100
@@ -176,14 +176,14 @@ def test_https_for_wifi_headsets(ctx, tmp_path):
     src = QuestSource(QuestSource.Config(port=0, certfile=str(cert), keyfile=str(key)), ctx)
     src.start()
     try:
-        assert src.url.startswith("https://localhost:")
+        assert src.url.startswith("https://localhost:") and src.ws_url.startswith("wss://localhost:")
         tls = ssl.create_default_context(cafile=str(cert))
 
         async def go():
             async with aiohttp.ClientSession() as s:
                 async with s.get(src.url, ssl=tls) as r:
                     assert r.status == 200
-                async with s.ws_connect(src.url.replace("https", "wss") + "ws", ssl=tls) as ws:
+                async with s.ws_connect(src.ws_url, ssl=tls) as ws:
                     await ws.send_str(webxr_message(0.1))
                     await asyncio.sleep(0.05)
 

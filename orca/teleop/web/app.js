@@ -20,6 +20,7 @@
   var TARGET_HZ = Number(params.get('fps')) || 90;     // preferred XR frame rate where the browser lets us pick
   var MAX_BUFFERED = 128 * 1024;                        // skip a frame rather than queue stale ones
   var RECONNECT_MS = 750;
+  var TOKEN = encodeURIComponent(params.get('token') || '');  // the session token `orca quest` printed
 
   var state = {
     ws: null, session: null, space: null, gl: null, epoch: 0, seq: 0, lastSend: -1e9,
@@ -31,7 +32,7 @@
 
   function report(level, message) {
     try {
-      fetch('/log', {
+      fetch('/log?token=' + TOKEN, {
         method: 'POST', headers: { 'Content-Type': 'application/json' },
         body: JSON.stringify({ level: level, message: String(message).slice(0, 500) })
       }).catch(function () {});
@@ -61,7 +62,7 @@
   }
 
   function connect() {
-    var ws = new WebSocket((location.protocol === 'https:' ? 'wss://' : 'ws://') + location.host + '/ws');
+    var ws = new WebSocket((location.protocol === 'https:' ? 'wss://' : 'ws://') + location.host + '/ws?token=' + TOKEN);
     state.ws = ws;
     ws.onopen = function () {
       send({ type: 'hello', v: 1, user_agent: navigator.userAgent, secure: window.isSecureContext, xr: !!navigator.xr });
