@@ -14,8 +14,9 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Stream a source's HandFrames over gRPC: `orca publish source=webcam to=HOST:50051 [token=SECRET]`.
 
-        The robot runs `orca run source=grpc source.host=0.0.0.0 ...`; other arguments are the source's overrides
-        (e.g. source.camera=1 source.preview=true).
+        The robot runs `orca run source=grpc source.host=0.0.0.0 source.token=SECRET ...`; with TLS there
+        (source.certfile=) pass ca=CA.pem, and certfile= keyfile= for a client certificate. Other arguments are
+        the source's overrides (e.g. source.camera=1 source.preview=true).
         """
         import sys
 
@@ -23,6 +24,7 @@ def register(app: typer.Typer) -> None:
         from orca.teleop.publisher import Publisher, make_source
 
         target, token, source, overrides = None, None, "webcam", []
+        tls: dict[str, str] = {}
         for arg in ctx.args:
             key, sep, value = arg.partition("=")
             if not sep:
@@ -33,14 +35,17 @@ def register(app: typer.Typer) -> None:
                 token = value or None
             elif key == "source":
                 source = value
+            elif key in ("ca", "certfile", "keyfile"):
+                tls[key] = value
             else:
                 overrides.append(arg)
         if not target:
             raise OrcaError("where to? pass to=HOST:PORT (the robot running source=grpc), e.g. to=192.168.1.20:50051")
         bad = [o for o in overrides if not o.startswith("source.")]
         if bad:
-            raise OrcaError(f"'{bad[0]}': orca publish takes only source.* overrides besides source=, to= and token=")
-        publisher = Publisher(make_source(source, overrides), target, token=token)
+            raise OrcaError(f"'{bad[0]}': orca publish takes only source.* overrides besides source=, to=, token=, "
+                           f"ca=, certfile= and keyfile=")  # fmt: skip
+        publisher = Publisher(make_source(source, overrides), target, token=token, **tls)
 
         def status(s: dict[str, float]) -> None:
             if not quiet:

@@ -14,16 +14,20 @@ from pydantic import Field
 
 from orca.pipeline.component import ComponentConfig
 from orca.pipeline.registry import register
+from orca.teleop._runtime import is_loopback
 from orca.teleop.stream_source import StreamSource
 
 
 class GrpcSourceConfig(ComponentConfig):
     host: str = Field("127.0.0.1", description="interface to listen on (0.0.0.0 to accept another machine)")
     port: int = Field(50051, ge=0, le=65535, description="0 = any free port")
-    token: str | None = Field(None, description="shared secret the publisher must send (recommended off loopback)")
+    token: str | None = Field(None, description="shared secret the publisher must send (required off loopback)")
     hand: Literal["right", "left", "any"] = Field("right", description="which hand to publish")
     max_age_s: float = Field(0.25, gt=0, description="drop frames that arrive later than this (s)")
     link_timeout_s: float = Field(1.0, gt=0, description="no frame or heartbeat this long = link down")
+    certfile: str | None = Field(None, description="PEM server certificate: serve TLS (the publisher passes ca=)")
+    keyfile: str | None = Field(None, description="its private key (PEM), if not inside certfile")
+    client_ca: str | None = Field(None, description="PEM CA: require client certificates it signed (needs certfile)")
 
 
 @register("source", "grpc")
@@ -46,12 +50,21 @@ class GrpcSource(StreamSource):
             max_age_s=self.config.max_age_s,
             source=self.name,
             monotonic=self.ctx.now,
+            certfile=self.config.certfile,
+            keyfile=self.config.keyfile,
+            client_ca=self.config.client_ca,
+            idle_s=self.config.link_timeout_s,
         )
         self.server.start()
-        where = "this machine only: source.host=0.0.0.0 accepts an operator's machine" if self.config.host in (
-            "127.0.0.1", "localhost", "::1") else "reachable from the network"
+        local = is_loopback(self.config.host)
+        where = "this machine only: source.host=0.0.0.0 accepts an operator's machine" if local else (
+            "reachable from the network")
         token = "token required" if self.config.token else "no token"
-        print(f"source=grpc listening on {self.config.host}:{self.server.port} ({where}; {token})", file=sys.stderr)
+        tls = ("TLS, client certificates required" if self.config.client_ca else "TLS") if self.config.certfile else (
+            "clear text" + ("" if local else ": the token and the hand stream can be read on the network, pass "
+                            "source.certfile= for TLS"))
+        print(f"source=grpc listening on {self.config.host}:{self.server.port} ({where}; {token}; {tls})",
+              file=sys.stderr)  # fmt: skip
 
     @property
     def port(self) -> int:

@@ -8,11 +8,22 @@ scheduler's read thread: the newest value wins, and an overwritten value is coun
 
 from __future__ import annotations
 
+import ipaddress
 import threading
 from collections import Counter
 from typing import Generic, TypeVar
 
 T = TypeVar("T")
+
+
+def is_loopback(host: str) -> bool:
+    """True for an interface only this machine reaches (127.0.0.0/8, ::1, localhost)."""
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host.strip("[]")).is_loopback
+    except ValueError:
+        return False  # a host name other than localhost: it may resolve to anything
 
 
 class Counters:

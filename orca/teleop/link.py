@@ -4,9 +4,12 @@ The robot runs :class:`HandStreamServer` (inside ``source=grpc``); the operator 
 (inside ``orca publish`` and :class:`orca.teleop.sources.MediaPipePublisher`).  The client keeps one latest-value
 slot: when the network is slower than the tracker, older frames are overwritten, never queued.  It sends a
 heartbeat when it has nothing new for ``heartbeat_s`` and reconnects forever with a short back-off, so either
-side can restart.  The server binds loopback unless told otherwise, checks an optional shared token (metadata
-``x-orca-token``), maps the operator's clock onto its own, and drops late, malformed or unauthorised frames,
-counting each.
+side can restart.  The server binds loopback unless told otherwise, checks a shared token (metadata
+``x-orca-token``; required off loopback), maps the operator's clock onto its own (re-anchoring when that clock
+steps), and drops late, malformed or unauthorised frames, counting each.  With a certificate it serves TLS, and
+with ``client_ca`` it also requires a client certificate signed by that CA.  It is a one-operator link: a new
+authorised stream closes streams that have gone quiet (and, when the server is nearly full, the quietest
+one), so clients that open streams and send nothing cannot hold every server thread.
 
 Regenerate the code after editing the proto (grpcio-tools, from the repo root)::
 
@@ -19,16 +22,27 @@ import hmac
 import threading
 import time
 from collections.abc import Callable, Iterator
+from pathlib import Path
 
 import numpy as np
 
 from orca.core.types import HandFrame, Pose
 from orca.errors import OrcaError
-from orca.teleop._runtime import Counters, LatestSlot
+from orca.teleop._runtime import Counters, LatestSlot, is_loopback
 from orca.teleop.webxr import ClockMap
 
 TOKEN_KEY = "x-orca-token"
 MAX_MESSAGE_BYTES = 16 * 1024
+MAX_STREAMS = 8  # server threads = concurrent streams; one is always kept free for a newcomer
+
+
+def _read_pem(path: str | None, key: str) -> bytes | None:
+    if not path:
+        return None
+    try:
+        return Path(path).expanduser().read_bytes()
+    except OSError as e:
+        raise OrcaError(f"cannot read {key}={path} ({e.strerror}): pass a PEM file") from None
 
 
 def _pb():
@@ -126,9 +140,17 @@ class HandStreamServer:
         max_age_s: float = 0.25,
         source: str = "grpc",
         monotonic: Callable[[], float] = time.monotonic,
+        certfile: str | None = None,
+        keyfile: str | None = None,
+        client_ca: str | None = None,
+        idle_s: float = 1.0,
     ) -> None:
         self.on_frame = on_frame
         self.host, self.port, self.token = host, port, token
+        self.certfile, self.keyfile, self.client_ca = certfile, keyfile, client_ca
+        self.idle_s = idle_s
+        self._streams: dict[int, list] = {}  # id → [context, last envelope (monotonic)]
+        self._streams_lock = threading.Lock()
         self.counters = counters or Counters()
         self.max_age_s = max_age_s
         self.source = source
@@ -144,17 +166,27 @@ class HandStreamServer:
 
         from orca.teleop.proto import hand_stream_pb2_grpc
 
+        credentials = self._credentials()
         server = grpc.server(
-            futures.ThreadPoolExecutor(max_workers=4, thread_name_prefix="orca-grpc"),
+            futures.ThreadPoolExecutor(max_workers=MAX_STREAMS, thread_name_prefix="orca-grpc"),
             options=[("grpc.max_receive_message_length", MAX_MESSAGE_BYTES), ("grpc.so_reuseport", 0)],
-            maximum_concurrent_rpcs=4,
+            maximum_concurrent_rpcs=MAX_STREAMS,
         )
         hand_stream_pb2_grpc.add_HandStreamServicer_to_server(_Servicer(self), server)
         problem = _bind_problem(self.host, self.port)  # gRPC would only log its reason to stderr and return 0
         if problem:
             raise OrcaError(problem)
+        if not self.token and not is_loopback(self.host):
+            raise OrcaError(
+                f"source.host={self.host} without source.token: anyone on the network could drive the hand; pass "
+                f"source.token=<secret> (the publisher passes the same token=)"
+            )
         try:
-            bound = server.add_insecure_port(f"{self.host}:{self.port}")
+            address = f"{self.host}:{self.port}"
+            if credentials is None:
+                bound = server.add_insecure_port(address)
+            else:
+                bound = server.add_secure_port(address, credentials)
         except RuntimeError:
             bound = 0
         if bound == 0:
@@ -162,6 +194,51 @@ class HandStreamServer:
         self.port = bound
         server.start()
         self._server = server
+
+    @property
+    def tls(self) -> bool:
+        return bool(self.certfile)
+
+    def _credentials(self):
+        """TLS server credentials from the PEM files, or None for clear text."""
+        import grpc
+
+        if not self.certfile:
+            if self.client_ca:
+                raise OrcaError("source.client_ca needs TLS: pass source.certfile= (and source.keyfile=) too")
+            return None
+        cert = _read_pem(self.certfile, "source.certfile")
+        key = _read_pem(self.keyfile, "source.keyfile") if self.keyfile else cert
+        ca = _read_pem(self.client_ca, "source.client_ca")
+        try:
+            return grpc.ssl_server_credentials([(key, cert)], root_certificates=ca, require_client_auth=ca is not None)
+        except (RuntimeError, ValueError, TypeError) as e:
+            raise OrcaError(f"source.certfile/keyfile are not a PEM certificate and key ({e})") from None
+
+    def _admit(self, context) -> int:
+        """Register a new authorised stream; close the quiet ones (and the quietest when nearly full)."""
+        now = self.monotonic()
+        with self._streams_lock:
+            quiet = [k for k, (_, last) in self._streams.items() if now - last > self.idle_s]
+            if len(self._streams) - len(quiet) >= MAX_STREAMS - 2 and self._streams:
+                quiet.append(min(self._streams, key=lambda k: self._streams[k][1]))
+            for k in set(quiet):
+                ctx, _ = self._streams.pop(k)
+                ctx.cancel()
+                self.counters.add("streams_evicted")
+            key = id(context)
+            self._streams[key] = [context, now]
+        return key
+
+    def _heard(self, key: int, now: float) -> None:
+        self.last_heard = now
+        entry = self._streams.get(key)
+        if entry is not None:
+            entry[1] = now
+
+    def _leave(self, key: int) -> None:
+        with self._streams_lock:
+            self._streams.pop(key, None)
 
     def stop(self, grace_s: float = 0.5) -> None:
         if self._server is not None:
@@ -189,6 +266,7 @@ class _Servicer:
             s.counters.drop("unauthorised")
             context.abort(grpc.StatusCode.UNAUTHENTICATED, f"missing or wrong {TOKEN_KEY}: pass the robot's token")
         s.counters.add("streams")
+        key = s._admit(context)
         clock = ClockMap()
         s.last_clock = clock
         received = dropped = 0
@@ -196,7 +274,7 @@ class _Servicer:
         try:
             for env in request_iterator:
                 now = s.monotonic()
-                s.last_heard = now
+                s._heard(key, now)
                 body = env.WhichOneof("body")
                 if body == "heartbeat":
                     s.counters.add("heartbeats")
@@ -205,7 +283,10 @@ class _Servicer:
                     s.counters.drop("malformed")
                     dropped += 1
                     continue
-                source_time, late = clock.update(env.sent_time_ns * 1e-9, time.time())
+                steps = clock.steps
+                source_time, late = clock.update(env.sent_time_ns * 1e-9, time.time(), late_limit_s=s.max_age_s)
+                if clock.steps != steps:
+                    s.counters.add("clock_steps")  # the operator's clock jumped: mapped afresh, not dropped for minutes
                 if late > s.max_age_s:
                     s.counters.drop("stale")
                     dropped += 1
@@ -228,6 +309,7 @@ class _Servicer:
         except grpc.RpcError:
             s.counters.add("stream_errors")  # the client went away mid-stream
         finally:
+            s._leave(key)
             s.counters.add("streams_closed")
         return pb.StreamSummary(frames_received=received, frames_dropped=dropped)
 
@@ -243,10 +325,19 @@ class HandStreamClient:
         heartbeat_s: float = 0.1,
         reconnect_s: float = 0.5,
         counters: Counters | None = None,
+        ca: str | None = None,
+        certfile: str | None = None,
+        keyfile: str | None = None,
+        tls: bool | None = None,
     ) -> None:
         host, port = parse_address(target)
         self.target = f"{host}:{port}"
         self.token = token
+        # TLS when asked for, or when a CA / client certificate is given (ca=None then trusts the system's roots)
+        self.tls = bool(ca or certfile) if tls is None else tls
+        self._ca = _read_pem(ca, "ca")
+        self._cert = _read_pem(certfile, "certfile")
+        self._key = _read_pem(keyfile, "keyfile") if keyfile else self._cert
         self.heartbeat_s, self.reconnect_s = heartbeat_s, reconnect_s
         self.counters = counters or Counters()
         self._slot: LatestSlot[HandFrame] = LatestSlot(self.counters)
@@ -296,7 +387,12 @@ class HandStreamClient:
 
         metadata = ((TOKEN_KEY, self.token),) if self.token else ()
         while self._running:
-            channel = grpc.insecure_channel(self.target, options=[("grpc.max_send_message_length", MAX_MESSAGE_BYTES)])
+            options = [("grpc.max_send_message_length", MAX_MESSAGE_BYTES)]
+            if self.tls:
+                creds = grpc.ssl_channel_credentials(self._ca, self._key if self._cert else None, self._cert)
+                channel = grpc.secure_channel(self.target, creds, options=options)
+            else:
+                channel = grpc.insecure_channel(self.target, options=options)
             try:
                 grpc.channel_ready_future(channel).result(timeout=self.reconnect_s * 4)
                 self.connected.set()

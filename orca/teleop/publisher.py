@@ -57,11 +57,13 @@ def paced_frames(source: Component, stop: threading.Event) -> Iterator[HandFrame
 class Publisher:
     """Reads HandFrames from ``source`` and streams them to ``target`` ("host:port") until stopped."""
 
-    def __init__(self, source: Component, target: str, *, token: str | None = None) -> None:
+    def __init__(self, source: Component, target: str, *, token: str | None = None, **tls: Any) -> None:
+        """``tls``: ``ca=`` (PEM roots that sign the robot's certificate), ``certfile=``/``keyfile=`` (a client
+        certificate, for a robot started with ``source.client_ca``), ``tls=True`` (system roots)."""
         from orca.teleop.link import HandStreamClient
 
         self.source = source
-        self.client = HandStreamClient(target, token=token)
+        self.client = HandStreamClient(target, token=token, **tls)
         self._stop = threading.Event()
         self.published = 0
 

@@ -18,7 +18,6 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import hmac
-import ipaddress
 import json
 import secrets
 import sys
@@ -30,22 +29,12 @@ from pathlib import Path
 
 from orca.core.types import HandFrame
 from orca.errors import OrcaError
-from orca.teleop._runtime import Counters
+from orca.teleop._runtime import Counters, is_loopback
 from orca.teleop.webxr import EpochCounter, TelemetryDecoder
 
 STATIC_FILES = {"/": "index.html", "/index.html": "index.html", "/app.js": "app.js", "/style.css": "style.css"}
 _CONTENT_TYPES = {".html": "text/html", ".js": "text/javascript", ".css": "text/css"}
 LOG_LEVELS = ("debug", "info", "warn", "error")  # /log counts these; anything else counts as client_other
-
-
-def is_loopback(host: str) -> bool:
-    """True for an interface only this machine reaches (127.0.0.0/8, ::1, localhost)."""
-    if host == "localhost":
-        return True
-    try:
-        return ipaddress.ip_address(host.strip("[]")).is_loopback
-    except ValueError:
-        return False  # a host name other than localhost: it may resolve to anything
 
 
 def check_exposure(host: str, tls: bool, insecure: bool, *, key: str = "source") -> None:

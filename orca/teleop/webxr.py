@@ -104,16 +104,35 @@ class ClockMap:
     drift_s_per_s: float = 1e-3
     best: float | None = None
     last_host: float = 0.0
+    step_after_s: float = 0.5
+    steps: int = 0
+    _late_since: float | None = None
 
-    def update(self, sent_s: float, host_s: float) -> tuple[float, float]:
-        """(source_time on the host clock, lateness in seconds) of a message sent at ``sent_s``."""
+    def update(self, sent_s: float, host_s: float, late_limit_s: float | None = None) -> tuple[float, float]:
+        """(source_time on the host clock, lateness in seconds) of a message sent at ``sent_s``.
+
+        With ``late_limit_s``, lateness above it for every message over ``step_after_s`` of host time is taken
+        for a step of the sender's clock (NTP, a user setting it), not a slow network: the map re-anchors on
+        the newest message instead of drifting back at ``drift_s_per_s`` (which would take 1000 s per second
+        of step, dropping every frame meanwhile).  A real burst of late messages re-anchors too, and the next
+        fast message pulls ``best`` back down, so the cost of a false step is a moment of late frames passed.
+        """
         offset = host_s - sent_s
         if self.best is None:
             self.best = offset
         else:
             self.best = min(self.best + self.drift_s_per_s * max(host_s - self.last_host, 0.0), offset)
         self.last_host = host_s
-        return sent_s + self.best, offset - self.best
+        late = offset - self.best
+        if late_limit_s is not None and late > late_limit_s:
+            if self._late_since is None:
+                self._late_since = host_s
+            elif host_s - self._late_since >= self.step_after_s:
+                self.best, late, self._late_since = offset, 0.0, None
+                self.steps += 1
+        else:
+            self._late_since = None
+        return sent_s + self.best, late
 
 
 @dataclass

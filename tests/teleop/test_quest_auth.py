@@ -82,7 +82,8 @@ def test_a_network_interface_without_tls_is_refused_unless_insecure(ctx):
     src = QuestSource(QuestSource.Config(host="0.0.0.0", port=0, show_url=False), ctx)
     with pytest.raises(OrcaError, match=r"source.host=0.0.0.0 without TLS.*source.certfile=.*source.insecure=true"):
         src.start()
-    from orca.teleop.quest_server import check_exposure, is_loopback
+    from orca.teleop._runtime import is_loopback
+    from orca.teleop.quest_server import check_exposure
 
     assert is_loopback("127.0.0.1") and is_loopback("::1") and is_loopback("localhost") and is_loopback("127.3.0.1")
     assert not is_loopback("0.0.0.0") and not is_loopback("192.168.1.5") and not is_loopback("example.local")
