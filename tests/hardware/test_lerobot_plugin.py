@@ -22,16 +22,16 @@ def test_lerobot_robot_drives_the_emulated_hand(calibrated, tmp_path):
         assert robot.is_calibrated
         assert any(m.torque for m in emu.motors)  # configure() turned torque on
         start = robot.get_observation()
-        assert set(start) == set(JOINT_NAMES)
-        goal = start["index_mcp"] + 0.4
-        robot.send_action({"index_mcp": goal})
+        assert set(start) == {f"{j}.pos" for j in JOINT_NAMES}
+        goal = start["index_mcp.pos"] + 0.4
+        robot.send_action({"index_mcp.pos": goal})
         t0 = time.monotonic()
         while time.monotonic() - t0 < 3.0:
             obs = robot.get_observation()
-            if abs(obs["index_mcp"] - goal) < 0.05:
+            if abs(obs["index_mcp.pos"] - goal) < 0.05:
                 break
             time.sleep(0.02)
-        assert obs["index_mcp"] == pytest.approx(goal, abs=0.05)  # real bytes moved the emulated finger
+        assert obs["index_mcp.pos"] == pytest.approx(goal, abs=0.05)  # real bytes moved the emulated finger
     finally:
         robot.disconnect()
     assert not any(m.torque for m in emu.motors)  # torque off on disconnect

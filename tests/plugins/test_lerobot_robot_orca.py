@@ -43,17 +43,25 @@ print(json.dumps([type(robot).__module__, type(teleop).__module__, list(robot.ac
     robot_mod, teleop_mod, names = json.loads(out.stdout.strip().splitlines()[-1])
     assert robot_mod == "lerobot_robot_orca.orca_hand"
     assert teleop_mod == "lerobot_robot_orca.orca_human_hand"
-    assert names == list(JOINT_NAMES)
+    assert names == [f"{j}.pos" for j in JOINT_NAMES]
 
 
 def test_features_are_orcas_contract():
-    """Declared features are the joint names and camera shapes orca's own recorder writes."""
+    """Declared features are orca's joints (namespaced <joint>.pos, in orca's order) and its camera shapes: the
+    wrist camera and the wrist joint are two features, and LeRobot's own schema builder makes 17-d state."""
+    from lerobot.utils.feature_utils import hw_to_dataset_features
+
     from orca.learn.contract import CameraSpec, ObservationContract
 
     robot = _robot(sim_cameras=["top", "wrist"], camera_width=96, camera_height=64)
-    assert robot.observation_features == {**{j: float for j in JOINT_NAMES}, "top": (64, 96, 3), "wrist": (64, 96, 3)}
+    keys = {f"{j}.pos": float for j in JOINT_NAMES}
+    assert robot.observation_features == {**keys, "top": (64, 96, 3), "wrist": (64, 96, 3)}
     contract = ObservationContract(cameras=(CameraSpec("top", 64, 96),))
-    assert contract.features()["observation.state"]["names"] == list(robot.action_features)
+    assert [k.removesuffix(".pos") for k in robot.action_features] == contract.features()["observation.state"]["names"]
+    obs = hw_to_dataset_features(robot.observation_features, "observation")
+    act = hw_to_dataset_features(robot.action_features, "action")
+    assert obs["observation.state"]["shape"] == act["action"]["shape"] == (17,)
+    assert {"observation.images.top", "observation.images.wrist"} <= set(obs)
 
 
 def test_simulated_hand_follows_actions_in_real_time():
@@ -63,15 +71,15 @@ def test_simulated_hand_follows_actions_in_real_time():
         obs = robot.get_observation()
         assert set(obs) == set(robot.observation_features)
         assert obs["top"].shape == (48, 48, 3) and obs["top"].dtype == np.uint8
-        start = obs["index_mcp"]
-        sent = robot.send_action({"index_mcp": 1.2})
-        assert sent["index_mcp"] == pytest.approx(1.2)
-        assert sent["middle_mcp"] == pytest.approx(obs["middle_mcp"], abs=1e-6)  # joints left out hold
+        start = obs["index_mcp.pos"]
+        sent = robot.send_action({"index_mcp.pos": 1.2})
+        assert sent["index_mcp.pos"] == pytest.approx(1.2)
+        assert sent["middle_mcp.pos"] == pytest.approx(obs["middle_mcp.pos"], abs=1e-6)  # joints left out hold
         t0 = time.monotonic()
         while time.monotonic() - t0 < 0.6:
             obs = robot.get_observation()
             time.sleep(0.02)
-        assert obs["index_mcp"] - start > 0.5  # physics advanced with the wall clock and the finger followed
+        assert obs["index_mcp.pos"] - start > 0.5  # physics advanced with the wall clock and the finger followed
         assert robot.hand.sim_time == pytest.approx(time.monotonic() - t0, abs=0.35)
     finally:
         robot.disconnect()
@@ -84,18 +92,20 @@ def test_bad_actions_are_refused_and_steps_capped():
     try:
         before = robot.get_observation()
         with pytest.raises(ValueError, match="not an Orcahand joint"):
-            robot.send_action({"index_knuckle": 0.3})
+            robot.send_action({"index_knuckle.pos": 0.3})
+        with pytest.raises(ValueError, match=r"write 'index_mcp.pos'"):
+            robot.send_action({"index_mcp": 0.3})
         with pytest.raises(ValueError, match="NaN"):
-            robot.send_action({"index_mcp": float("nan")})
-        sent = robot.send_action({"index_mcp": before["index_mcp"] + 1.0})
-        assert sent["index_mcp"] == pytest.approx(before["index_mcp"] + 0.1)  # max_relative_target
+            robot.send_action({"index_mcp.pos": float("nan")})
+        sent = robot.send_action({"index_mcp.pos": before["index_mcp.pos"] + 1.0})
+        assert sent["index_mcp.pos"] == pytest.approx(before["index_mcp.pos"] + 0.1)  # max_relative_target
     finally:
         robot.disconnect()
     robot = _robot(backend="mock")
     robot.connect()
     try:
-        sent = robot.send_action({"ring_mcp": 99.0})
-        assert sent["ring_mcp"] == pytest.approx(robot.hand.model.upper[JOINT_NAMES.index("ring_mcp")])  # ROM clamp
+        sent = robot.send_action({"ring_mcp.pos": 99.0})
+        assert sent["ring_mcp.pos"] == pytest.approx(robot.hand.model.upper[JOINT_NAMES.index("ring_mcp")])  # ROM clamp
     finally:
         robot.disconnect()
 
@@ -118,7 +128,7 @@ def test_human_hand_teleoperator_retargets_the_synthetic_hand():
         actions = []
         t0 = time.monotonic()
         while time.monotonic() - t0 < 3.0:
-            actions.append([teleop.get_action()[j] for j in JOINT_NAMES])
+            actions.append([teleop.get_action()[f"{j}.pos"] for j in JOINT_NAMES])
             time.sleep(1 / 30)
         assert teleop.frames > 30
     finally:
@@ -130,9 +140,10 @@ def test_human_hand_teleoperator_retargets_the_synthetic_hand():
 
 @pytest.mark.slow
 def test_lerobot_record_cli_records_the_orcahand(tmp_path):
-    """`lerobot-record` (LeRobot's CLI, unchanged) with the plugin's robot and teleoperator → a valid dataset."""
+    """`lerobot-record` (LeRobot's CLI, unchanged) with the plugin's robot and teleoperator → a valid dataset, with
+    both simulated cameras: the wrist camera and the wrist joint must not collide (17-d state beside 17-d action)."""
     root = tmp_path / "ds"
-    cmd = [str(BIN / "lerobot-record"), "--robot.type=orca_hand", "--robot.sim_cameras=[top]",
+    cmd = [str(BIN / "lerobot-record"), "--robot.type=orca_hand", "--robot.sim_cameras=[top,wrist]",
            "--robot.camera_width=64", "--robot.camera_height=48", "--teleop.type=orca_human_hand",
            "--dataset.repo_id=local/orca-lerobot-record", f"--dataset.root={root}",
            "--dataset.single_task=move the fingers", "--dataset.num_episodes=1", "--dataset.episode_time_s=2",
@@ -145,9 +156,12 @@ def test_lerobot_record_cli_records_the_orcahand(tmp_path):
 
     ds = LeRobotDataset("local/orca-lerobot-record", root=root)
     assert ds.meta.robot_type == "orca_hand" and ds.fps == 10 and ds.num_episodes == 1
-    assert ds.features["observation.state"]["names"] == list(JOINT_NAMES)
-    assert ds.features["action"]["names"] == list(JOINT_NAMES)
+    names = [f"{j}.pos" for j in JOINT_NAMES]
+    assert ds.features["observation.state"]["names"] == names and ds.features["observation.state"]["shape"] == (17,)
+    assert ds.features["action"]["names"] == names and ds.features["action"]["shape"] == (17,)
     assert ds.num_frames >= 5
     frame = ds[ds.num_frames - 1]
+    assert tuple(frame["observation.state"].shape) == (17,) and tuple(frame["action"].shape) == (17,)
     assert tuple(frame["observation.images.top"].shape) == (3, 48, 64)
+    assert tuple(frame["observation.images.wrist"].shape) == (3, 48, 64)
     assert frame["task"] == "move the fingers"

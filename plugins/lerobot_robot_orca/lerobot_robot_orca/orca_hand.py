@@ -1,8 +1,9 @@
 """``OrcaHand`` as a LeRobot ``Robot``: the real, simulated or mock Orcahand behind LeRobot's robot interface.
 
-Features are orca's joint names (radians, canonical order) and camera names, so ``lerobot-record`` writes
-``observation.state``/``action`` with the same 17 names as ``orca record`` and ``observation.images.<camera>``
-images, and a policy trained on either kind of dataset runs on the other.  The simulated hand advances its
+Features are ``<joint>.pos`` for orca's joints (radians, canonical order; see :mod:`lerobot_robot_orca.features`)
+and the camera names, so ``lerobot-record`` writes a 17-d ``observation.state``/``action`` in the same order as
+``orca record`` and ``observation.images.<camera>`` images (the ``wrist`` camera no longer shadows the ``wrist``
+joint).  The simulated hand advances its
 physics by the wall-clock time between observations (capped), so LeRobot's fixed-rate loops see a hand that moves
 in real time whatever their fps.
 """
@@ -21,6 +22,7 @@ from lerobot.robots.utils import ensure_safe_goal_position
 from lerobot.utils.errors import DeviceAlreadyConnectedError, DeviceNotConnectedError
 
 from lerobot_robot_orca.config_orca_hand import OrcaHandConfig
+from lerobot_robot_orca.features import JOINT_KEYS, joint_of
 from orca.core.joints import JOINT_NAMES
 
 #: the longest stretch of simulated time one observation catches up on (s): a paused loop does not fast-forward
@@ -54,11 +56,11 @@ class OrcaHand(Robot):
 
     @property
     def observation_features(self) -> dict:
-        return {**{j: float for j in JOINT_NAMES}, **self._camera_shapes}
+        return {**{k: float for k in JOINT_KEYS}, **self._camera_shapes}
 
     @property
     def action_features(self) -> dict:
-        return {j: float for j in JOINT_NAMES}
+        return {k: float for k in JOINT_KEYS}
 
     # --- lifecycle ---------------------------------------------------------------------------------------------
     @property
@@ -142,7 +144,7 @@ class OrcaHand(Robot):
             if self._last_obs_t is not None:
                 self.hand.advance(min(now - self._last_obs_t, MAX_SIM_CATCH_UP_S))
             self._last_obs_t = now
-        obs: dict[str, Any] = dict(zip(JOINT_NAMES, self._present().tolist(), strict=True))
+        obs: dict[str, Any] = dict(zip(JOINT_KEYS, self._present().tolist(), strict=True))
         if self.config.backend == "sim" and self.config.sim_cameras:
             obs.update(
                 self.hand.render_cameras(
@@ -154,18 +156,19 @@ class OrcaHand(Robot):
         return obs
 
     def send_action(self, action: dict[str, Any]) -> dict[str, Any]:
-        """Joint targets (rad) by name; joints left out keep their last target.  Returns what was sent: clamped
-        to ``max_relative_target`` from the present position and into the joints' range of motion."""
+        """Joint targets (rad) by ``<joint>.pos`` key; joints left out keep their last target.  Returns what was
+        sent: clamped to ``max_relative_target`` from the present position and into the joints' range of motion."""
         self._require()
-        unknown = sorted(k for k in action if k not in JOINT_NAMES)
+        unknown = sorted(k for k in action if joint_of(k) is None)
         if unknown:
+            hint = f" (write '{unknown[0]}.pos')" if unknown[0] in JOINT_NAMES else ""
             raise ValueError(
-                f"orca_hand: action key '{unknown[0]}' is not an Orcahand joint (joints: {', '.join(JOINT_NAMES)})"
+                f"orca_hand: action key '{unknown[0]}' is not an Orcahand joint{hint}; keys: {', '.join(JOINT_KEYS)}"
             )
         goal = self._goal.copy() if self._goal is not None else self._present()
-        for i, joint in enumerate(JOINT_NAMES):
-            if joint in action:
-                goal[i] = float(action[joint])
+        for i, key in enumerate(JOINT_KEYS):
+            if key in action:
+                goal[i] = float(action[key])
         if not np.all(np.isfinite(goal)):
             raise ValueError("orca_hand: the action holds a NaN or infinite joint target; nothing was sent")
         if self.config.max_relative_target is not None:
@@ -179,7 +182,7 @@ class OrcaHand(Robot):
         goal = np.clip(goal, model.lower, model.upper)
         self.hand.set_joint_positions(goal)
         self._goal = goal
-        return dict(zip(JOINT_NAMES, goal.tolist(), strict=True))
+        return dict(zip(JOINT_KEYS, goal.tolist(), strict=True))
 
     def _present(self) -> np.ndarray:
         return np.asarray(self.hand.get_joint_positions_array(), dtype=np.float64)

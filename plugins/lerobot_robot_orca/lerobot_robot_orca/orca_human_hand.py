@@ -16,7 +16,7 @@ from lerobot.teleoperators.teleoperator import Teleoperator
 from lerobot.utils.errors import DeviceAlreadyConnectedError, DeviceNotConnectedError
 
 from lerobot_robot_orca.config_orca_human_hand import OrcaHumanHandConfig
-from orca.core.joints import JOINT_NAMES
+from lerobot_robot_orca.features import JOINT_KEYS
 from orca.core.types import HandFrame
 
 
@@ -42,7 +42,7 @@ class OrcaHumanHand(Teleoperator):
 
     @property
     def action_features(self) -> dict:
-        return {j: float for j in JOINT_NAMES}
+        return {k: float for k in JOINT_KEYS}  # the robot's action keys: <joint>.pos
 
     @property
     def feedback_features(self) -> dict:
@@ -102,7 +102,7 @@ class OrcaHumanHand(Teleoperator):
             joints = self._retargeter.retarget_array(frame)
             if joints is not None:
                 self._action = np.asarray(joints, dtype=np.float64)
-        return dict(zip(JOINT_NAMES, self._action.tolist(), strict=True))
+        return dict(zip(JOINT_KEYS, self._action.tolist(), strict=True))
 
     def send_feedback(self, feedback: dict[str, Any]) -> None:
         """The hand trackers take no feedback."""
