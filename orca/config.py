@@ -44,11 +44,32 @@ def compose(overrides: Sequence[str] = (), config_name: str = "config") -> Any:
     GlobalHydra.instance().clear()
     try:
         with initialize_config_dir(config_dir=str(conf_dir()), version_base=None, job_name="orca"):
-            return hydra_compose(config_name=config_name, overrides=overrides)
+            cfg = hydra_compose(config_name=config_name, overrides=overrides)
     except Exception as e:  # hydra raises several types; all become one line
         raise ConfigError(translate_hydra_error(e, overrides)) from None
     finally:
         GlobalHydra.instance().clear()
+    for group in chosen_groups(overrides):
+        cfg._set_flag(CHOSEN_FLAG + group, True)  # the composed values cannot tell a default from a choice
+    return cfg
+
+
+CHOSEN_FLAG = "orca_chosen_"
+
+
+def chosen_groups(overrides: Sequence[str]) -> list[str]:
+    """The config groups ``overrides`` pick an option of explicitly (``retargeter=keyvector``)."""
+    known = set(groups())
+    keys = [o.lstrip("+~").partition("=")[0] for o in overrides if "=" in o]
+    return [k for k in keys if k in known]
+
+
+def was_chosen(cfg: Any, group: str) -> bool:
+    """Whether the user picked ``group=<option>`` when composing ``cfg`` (not only got the default)."""
+    try:
+        return bool(cfg._get_flag(CHOSEN_FLAG + group))
+    except AttributeError:  # a plain mapping, not a composed config
+        return False
 
 
 def _open_wiring(override: str) -> str:

@@ -66,6 +66,8 @@ class OrcaJointPositions(Mapping[str, float]):
 
     def _init(self, names: tuple[str, ...], values: np.ndarray, idx: np.ndarray, model: object | None,
               rom: RomPolicy) -> None:  # fmt: skip
+        if rom not in ("error", "clamp"):  # checked first: an unknown policy must fail in range too
+            raise ValueError(f"rom must be 'error' or 'clamp', not {rom!r}")
         if not np.all(np.isfinite(values)):
             bad_j = [j for j, v in zip(names, values, strict=True) if not math.isfinite(v)]
             raise ValueError(f"joint positions must be finite: {', '.join(bad_j)} are NaN or infinite")
@@ -80,8 +82,6 @@ class OrcaJointPositions(Mapping[str, float]):
                     f"{j} = {values[k]:.4f} rad is outside its range of motion "
                     f"[{lo[k]:.4f}, {hi[k]:.4f}] rad: pass rom='clamp' to clamp, or fix the value"
                 )
-            if rom != "clamp":
-                raise ValueError(f"rom must be 'error' or 'clamp', not {rom!r}")
         values = np.minimum(np.maximum(values, lo), hi)
         values.setflags(write=False)
         self._names = names

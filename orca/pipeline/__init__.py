@@ -82,12 +82,13 @@ def make_component(group: str, params: Mapping[str, Any], ctx: RunContext) -> Co
     return comp
 
 
-def _drop_idle_retargeter(nodes: dict[str, Component]) -> None:
+def _drop_idle_retargeter(nodes: dict[str, Component], chosen: bool = False) -> None:
     """Leave the default retargeter out when the source already gives joints (``orca run source=poses``).
 
     A retargeter none of whose inputs anybody produces has nothing to do; keeping it would only turn a config
     override into a wiring error.  When nothing else produces what it outputs either, it stays, so the user still
-    gets the graph's error naming the fix.
+    gets the graph's error naming the fix.  A retargeter the user asked for (``retargeter=keyvector`` on the
+    command line, ``chosen``) is never dropped silently: that is a ConfigError saying why and what to write.
     """
     ret = nodes.get("retargeter")
     if ret is None:
@@ -97,12 +98,19 @@ def _drop_idle_retargeter(nodes: dict[str, Component]) -> None:
     fed = any(any(issubclass(t, p.type) for t in produced) for p in ret.input_ports().values())
     replaced = all(any(issubclass(t, out) for t in produced) for out in ret.output_ports().values())
     if not fed and replaced:
+        if chosen:
+            src = next((c for c in others if c.kind is Kind.SOURCE), None)
+            what = f"source '{src.name}'" if src is not None else "the pipeline"
+            raise ConfigError(
+                f"retargeter={ret.name} has nothing to retarget: {what} already gives joint positions; drop "
+                f"retargeter={ret.name} (or pass retargeter=none), or pick a hand-tracking source"
+            )
         del nodes["retargeter"]
 
 
 def build_pipeline(cfg: Any, *, output_dir: Path | None = None) -> Pipeline:
     """Components from a composed config, wired and validated; nothing is started."""
-    from orca.config import NODE_GROUPS, load_hand, to_dict
+    from orca.config import NODE_GROUPS, load_hand, to_dict, was_chosen
     from orca.pipeline.timing import RealClock, SimClock
 
     p = pipeline_settings(to_dict(cfg.get("pipeline")))
@@ -129,7 +137,7 @@ def build_pipeline(cfg: Any, *, output_dir: Path | None = None) -> Pipeline:
         comp = make_component(group, to_dict(cfg.get(group)), ctx)
         if comp is not None:
             nodes[group] = comp
-    _drop_idle_retargeter(nodes)
+    _drop_idle_retargeter(nodes, chosen=was_chosen(cfg, "retargeter"))
     if not any(c.kind is Kind.SOURCE for c in nodes.values()):
         raise GraphError("the pipeline has no source: set source=<option> (e.g. source=poses)")
     graph = build_graph(nodes, wiring=p.wiring, rate_hz=rate_hz)

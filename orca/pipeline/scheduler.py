@@ -6,6 +6,10 @@ write a latest-value slot: when a producer outpaces the loop the older value is 
 queued, so latency cannot build up.  A tick that runs past its period counts as an overrun, and the schedule
 skips ahead instead of bursting to catch up.
 
+Every value on a stream carries its origin: when orca received it (a HandFrame's ``receive_time``, else the
+moment a source handed it over), passed on by each node to what it computes from it.  When a sink steps on a
+fresh command, ``now − origin`` is the receive → motor-command latency, summarised in the report.
+
 Deterministic mode swaps in a simulated clock that advances one period per tick with no sleeping, and reads
 blocking sources inline, so a run is reproducible and as fast as the machine allows.
 
@@ -39,16 +43,22 @@ class _Slot:
     value: Any = None
     seq: int = 0
     time: float = float("nan")
+    origin: float = float("nan")  # when orca received what this value was computed from (scheduler clock)
+
+
+#: a ``receive_time`` further back than this is from another clock (a replayed file), not this run's
+_MAX_PLAUSIBLE_AGE_S = 60.0
 
 
 class _ThreadSlot:
     """Latest-value slot written by a blocking source's thread."""
 
-    __slots__ = ("lock", "values", "seq", "published", "drops", "error")
+    __slots__ = ("lock", "values", "seq", "published", "drops", "error", "time")
 
     def __init__(self) -> None:
         self.lock = threading.Lock()
         self.values: dict[str, Any] = {}
+        self.time = float("nan")  # when read() returned the newest values
         self.seq = 0
         self.published = 0
         self.drops = 0
@@ -66,6 +76,9 @@ class NodeStats:
     max_ms: float
     drops: int
     extra: dict[str, float] = field(default_factory=dict)
+    #: what p50/p99/max time: "step" (the node's work) or "wait" (a blocking source's read: mostly the wait
+    #: for the next frame, not a latency)
+    timed: str = "step"
 
 
 @dataclass
@@ -82,6 +95,11 @@ class RunReport:
     tick_p99_ms: float
     stop_reason: str
     nodes: list[NodeStats]
+    #: receive → motor command: from when orca received a frame to when a sink's step on the command it
+    #: became returned (NaN before the first command)
+    latency_p50_ms: float = float("nan")
+    latency_p99_ms: float = float("nan")
+    latency_count: int = 0
 
     def node(self, name: str) -> NodeStats:
         for n in self.nodes:
@@ -132,6 +150,7 @@ class Scheduler:
         self._inputs = {n: graph.inputs_of(n) for n in graph.order}
         self._seen: dict[tuple[str, str], int] = {}  # (node, stream) -> last seq the node consumed
         self._latency = {n: LatencyRing() for n in graph.order}
+        self._command_latency = LatencyRing()
         self._calls = dict.fromkeys(graph.order, 0)
         self._next_due = dict.fromkeys(graph.order, -math.inf)
         self._periods = {n: self._node_period(graph.nodes[n]) for n in graph.order}
@@ -192,7 +211,7 @@ class Scheduler:
                 NodeStats(
                     name=n, component=comp.name, kind=comp.kind.value, calls=self._calls[n],
                     p50_ms=ring.percentile(50) * 1e3, p99_ms=ring.percentile(99) * 1e3, max_ms=ring.max * 1e3,
-                    drops=ts.drops if ts else 0, extra=extra,
+                    drops=ts.drops if ts else 0, extra=extra, timed="wait" if comp.blocking else "step",
                 )
             )  # fmt: skip
         return RunReport(
@@ -208,6 +227,9 @@ class Scheduler:
             tick_p99_ms=self._tick_times.percentile(99) * 1e3,
             stop_reason=self._stop_reason or "running",
             nodes=nodes,
+            latency_p50_ms=self._command_latency.percentile(50) * 1e3,
+            latency_p99_ms=self._command_latency.percentile(99) * 1e3,
+            latency_count=self._command_latency.count,
         )
 
     # --- the loop ------------------------------------------------------------------------------------------
@@ -281,6 +303,7 @@ class Scheduler:
             inputs = self._gather(name)
             if comp.run_on == "fresh" and not inputs.any_fresh:
                 continue
+            origin = self._fresh_origin(name, inputs)
             self._next_due[name] = self._advance_due(self._next_due[name], self._periods[name], t)
             t_start = time.perf_counter()
             try:
@@ -291,8 +314,28 @@ class Scheduler:
                 raise PipelineError(f"{comp.kind.value} '{comp.name}' failed: {type(e).__name__}: {e}") from e
             self._latency[name].add(time.perf_counter() - t_start)
             self._calls[name] += 1
+            if comp.kind is Kind.SINK and origin == origin:  # (not NaN)
+                self._command_latency.add(max(self.clock.time() - origin, 0.0))
             if out:
-                self._write(name, out, t)
+                self._write(name, out, t, origin)
+
+    def _fresh_origin(self, name: str, inputs: Inputs) -> float:
+        """The newest origin among the inputs that are fresh this tick (NaN when none has one)."""
+        best = float("nan")
+        for e in self._inputs[name]:
+            if inputs.fresh(e.dst_port):
+                o = self._slots[e.stream].origin
+                if o == o and not best >= o:
+                    best = o
+        return best
+
+    @staticmethod
+    def _origin_of(value: Any, fallback: float) -> float:
+        """When orca received ``value``: its ``receive_time`` if it is one of this run's, else ``fallback``."""
+        rt = getattr(value, "receive_time", None)
+        if isinstance(rt, (int, float)) and fallback - _MAX_PLAUSIBLE_AGE_S <= rt <= fallback + 1e-3:
+            return float(rt)
+        return fallback
 
     @staticmethod
     def _advance_due(due: float, period: float, t: float) -> float:
@@ -314,7 +357,10 @@ class Scheduler:
                 self._seen[key] = slot.seq
         return Inputs(values, fresh)
 
-    def _write(self, name: str, out: dict[str, Any], t: float) -> None:
+    def _write(self, name: str, out: dict[str, Any], t: float, origin: float = float("nan"),
+               handed_over: float | None = None) -> None:  # fmt: skip
+        """Publish a node's outputs; ``origin`` is its fresh inputs' (NaN for a source: then each value's own
+        receive time, or ``handed_over``/``t`` when it has none)."""
         for port, value in out.items():
             if value is None:
                 continue
@@ -328,6 +374,7 @@ class Scheduler:
             slot.value = value
             slot.seq += 1
             slot.time = t
+            slot.origin = origin if origin == origin else self._origin_of(value, t if handed_over is None else handed_over)
 
     def _tap(self, name: str, rec: Recorder, t: float) -> None:
         for stream in self.graph.taps.get(name, ()):
@@ -365,7 +412,8 @@ class Scheduler:
                 ts.drops += missed
             ts.published = ts.seq
             values = dict(ts.values)
-        self._write(name, values, t)
+            handed_over = ts.time
+        self._write(name, values, t, handed_over=handed_over if handed_over == handed_over else None)
 
     def _reader(self, name: str, comp: Component) -> None:
         ts = self._thread_slots[name]
@@ -384,6 +432,7 @@ class Scheduler:
             self._latency[name].add(time.perf_counter() - t_start)
             with ts.lock:
                 ts.values = dict(out)
+                ts.time = self.clock.time()
                 ts.seq += 1
                 self._calls[name] += 1
             self._wake.set()

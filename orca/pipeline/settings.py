@@ -13,6 +13,10 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from orca.errors import ConfigError
 
+#: the fastest tick the scheduler is asked for: 10 kHz (0.1 ms a tick) is already past what a serial bus or a
+#: Python step can keep; a larger number is a typo (``rate_hz=1e12``), not a plan
+MAX_RATE_HZ = 10_000.0
+
 
 class PipelineSettings(BaseModel):
     """What ``conf/config.yaml``'s ``pipeline:`` block may hold."""
@@ -33,8 +37,12 @@ class PipelineSettings(BaseModel):
     @field_validator("rate_hz")
     @classmethod
     def _positive_rate(cls, v: float) -> float:
+        if v != v or v in (float("inf"), float("-inf")):
+            raise ValueError(f"must be a finite rate (Hz), at most {MAX_RATE_HZ:g}")
         if v <= 0:
             raise ValueError("must be positive")
+        if v > MAX_RATE_HZ:
+            raise ValueError(f"must be at most {MAX_RATE_HZ:g} Hz (a tick every {1e3 / MAX_RATE_HZ:g} ms)")
         return v
 
     @field_validator("duration_s", "max_ticks")

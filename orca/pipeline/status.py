@@ -7,11 +7,23 @@ import sys
 from orca.pipeline.scheduler import RunReport
 
 
+def _ms(v: float, digits: int = 2) -> str:
+    """``v`` ms, or ``–`` when there is no sample yet (never ``nan``)."""
+    return "–" if v != v else f"{v:.{digits}f}"
+
+
+def _node(n) -> str:
+    if n.timed == "wait":  # a blocking source's read time is the wait for its next frame
+        return f"{n.name}:{n.component} " + ("no frame yet" if n.calls == 0 else f"wait {_ms(n.p99_ms)}ms")
+    return f"{n.name}:{n.component} {_ms(n.p99_ms)}ms"
+
+
 def status_line(r: RunReport) -> str:
-    nodes = "  ".join(f"{n.name}:{n.component} {n.p99_ms:.2f}ms" for n in r.nodes)
+    nodes = "  ".join(_node(n) for n in r.nodes)
+    latency = f"latency p50 {_ms(r.latency_p50_ms, 1)} ms" if r.latency_count else "latency – (no command yet)"
     return (
-        f"orca | {r.rate_hz:6.1f}/{r.target_rate_hz:g} Hz | tick p99 {r.tick_p99_ms:.2f} ms | jitter p99 "
-        f"{r.jitter_p99_ms:.2f} ms | overruns {r.overruns} | drops {r.drops} | {nodes}"
+        f"orca | {r.rate_hz:6.1f}/{r.target_rate_hz:g} Hz | {latency} | tick p99 {_ms(r.tick_p99_ms)} ms | "
+        f"jitter p99 {_ms(r.jitter_p99_ms)} ms | overruns {r.overruns} | drops {r.drops} | {nodes}"
     )
 
 
@@ -44,19 +56,26 @@ def print_report(r: RunReport, console=None) -> None:
 
     console = console or Console(stderr=True)
     t = Table(title=f"orca run: {r.ticks} ticks in {r.duration_s:.2f} s ({r.rate_hz:.1f} Hz of {r.target_rate_hz:g})")
-    for col in ("node", "component", "calls", "p50 ms", "p99 ms", "max ms", "drops"):
-        t.add_column(col, justify="left" if col in ("node", "component") else "right", no_wrap=True)
+    for col in ("node", "component", "calls", "timed", "p50 ms", "p99 ms", "max ms", "drops"):
+        t.add_column(col, justify="left" if col in ("node", "component", "timed") else "right", no_wrap=True)
     for n in r.nodes:
-        t.add_row(n.name, n.component, str(n.calls), f"{n.p50_ms:.3f}", f"{n.p99_ms:.3f}", f"{n.max_ms:.3f}",
+        timed = "wait for frame" if n.timed == "wait" else "step"
+        t.add_row(n.name, n.component, str(n.calls), timed, _ms(n.p50_ms, 3), _ms(n.p99_ms, 3), _ms(n.max_ms, 3),
                   str(n.drops))  # fmt: skip
     console.print(t)
+    if r.latency_count:
+        console.print(
+            f"latency receive → command: p50 {_ms(r.latency_p50_ms, 1)} ms, p99 {_ms(r.latency_p99_ms, 1)} ms "
+            f"over {r.latency_count} commands (from when orca received a frame to when the sink had its command)",
+            soft_wrap=True, highlight=False,
+        )  # fmt: skip
     for n in r.nodes:
         if n.extra:
             console.print(f"  {n.name} ({n.component}): " + " ".join(f"{k}={v:g}" for k, v in n.extra.items()),
                           soft_wrap=True, highlight=False)  # fmt: skip
     console.print(
-        f"tick p50/p99 {r.tick_p50_ms:.3f}/{r.tick_p99_ms:.3f} ms, jitter p50/p99 {r.jitter_p50_ms:.3f}/"
-        f"{r.jitter_p99_ms:.3f} ms, overruns {r.overruns}, input-driven ticks {r.event_ticks}, stopped: "
+        f"tick p50/p99 {_ms(r.tick_p50_ms, 3)}/{_ms(r.tick_p99_ms, 3)} ms, jitter p50/p99 {_ms(r.jitter_p50_ms, 3)}/"
+        f"{_ms(r.jitter_p99_ms, 3)} ms, overruns {r.overruns}, input-driven ticks {r.event_ticks}, stopped: "
         f"{r.stop_reason}",
         soft_wrap=True,
     )
