@@ -26,3 +26,4 @@ ftol: 1.0e-2
 one_euro: {enabled: true, min_cutoff: 1.0, beta: 600.0, d_cutoff: 1.0}
 output_alpha: 1.0           # output low-pass y += alpha (x - y); 1 = off
 wrist: forearm              # from the forearm direction when the source gives one, else neutral
+assumed_fps: 30.0           # frames without a time (offline arrays) are taken as 1/assumed_fps apart

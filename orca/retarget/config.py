@@ -66,6 +66,10 @@ class KeyVectorConfig(ComponentConfig):
     wrist: Literal["forearm", "neutral"] = Field(
         "forearm", description="wrist from the forearm direction when the source gives one, else neutral"
     )
+    assumed_fps: float = Field(
+        30.0, gt=0, le=10_000,
+        description="frame rate the filters assume when retarget() gets no time t: output depends on inputs only",
+    )
 
     @model_validator(mode="after")
     def _check(self) -> KeyVectorConfig:

@@ -27,7 +27,7 @@ import numpy as np
 from orca.core.frames import DegeneratePalmError, to_wrist_frame
 from orca.core.types import LANDMARK_NAMES
 
-__all__ = ["BadFrameError", "BoneCalibrator", "HUMAN_BONES", "normalise_landmarks", "bone_lengths"]
+__all__ = ["BadFrameError", "BoneCalibrator", "HUMAN_BONES", "normalise_landmarks", "bone_lengths", "palm_side_score"]
 
 
 class BadFrameError(ValueError):
@@ -44,6 +44,10 @@ HUMAN_BONES: tuple[tuple[int, int], ...] = (
     (0, 9),  # the palm: wrist to middle MCP (the global scale's hand length starts with it)
 )  # fmt: skip
 _MIN_PALM_AREA = 1e-5  # m², orca.core.frames' default
+#: shortest and longest plausible human bone (m): a frame with a bone outside is not used to calibrate
+BONE_MIN_M, BONE_MAX_M = 0.005, 0.12
+#: the finger and thumb joints past the knuckles, whose mean height above the palm tells a hand's side
+_FLEXING = np.array([2, 3, 4, 6, 7, 8, 10, 11, 12, 14, 15, 16, 18, 19, 20])
 _BONE_A = np.array([a for a, _ in HUMAN_BONES])
 _BONE_B = np.array([b for _, b in HUMAN_BONES])
 
@@ -93,6 +97,22 @@ _BONE_DIFF[np.arange(len(HUMAN_BONES)), _BONE_B] = 1.0
 _BONE_DIFF[np.arange(len(HUMAN_BONES)), _BONE_A] = -1.0
 
 
+def bone_name(k: int) -> str:
+    a, b = HUMAN_BONES[k]
+    return f"{LANDMARK_NAMES[a]}-{LANDMARK_NAMES[b]}"
+
+
+def palm_side_score(local: np.ndarray) -> float:
+    """Mean height (m) of the finger joints over the palm, +z out of it, in the wrist frame of the side given.
+
+    Fingers bend towards the palm: over the 621 real right-hand frames this is 2-33 mm (median 21), and the
+    Orcahand posed anywhere in its range of motion gives at least -1.7 mm.  The other hand's landmarks put
+    through the same side's frame flip it exactly (-33 to -2 mm), so a clearly negative median means the wrong
+    hand (or a mirrored camera).
+    """
+    return float(local[_FLEXING, 2].mean())
+
+
 def bone_lengths(local: np.ndarray) -> np.ndarray:
     """Lengths (m) of :data:`HUMAN_BONES` for landmarks ``(..., 21, 3)``."""
     d = _BONE_DIFF @ local
@@ -134,6 +154,8 @@ class BoneCalibrator:
 
         self._samples: deque[np.ndarray] = deque(maxlen=max(self.refine_window, self.frames, 1))
         self._since = 0
+        self.refused = 0  # frames whose bones were implausible, since the last reset
+        self.last_refusal: str | None = None  # why the latest of them was (the bone, its length, the range)
         self.lengths: np.ndarray | None = None
         if self.frames == 0:
             if self._default is None:
@@ -155,7 +177,14 @@ class BoneCalibrator:
         if self.frames == 0 or (self.ready and self.refine_window == 0):
             return True
         b = bone_lengths(local)
-        if not np.all((b > 0.005) & (b < 0.12)):
+        bad = ~((b > BONE_MIN_M) & (b < BONE_MAX_M))
+        if bad.any():
+            k = int(np.argmax(np.abs(b - np.clip(b, BONE_MIN_M, BONE_MAX_M))))
+            self.refused += 1
+            self.last_refusal = (
+                f"bone {bone_name(k)} = {b[k] * 1e3:.0f} mm is outside the {BONE_MIN_M * 1e3:.0f}-"
+                f"{BONE_MAX_M * 1e3:.0f} mm of a human hand"
+            )
             return self.ready
         self._samples.append(b)
         self._since += 1

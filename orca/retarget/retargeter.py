@@ -9,12 +9,17 @@ bone lengths online (``None`` until ``calibration_frames`` good frames were seen
 solve the bounded problem warm-started from the previous solution, set the wrist from the forearm direction when
 the source gives one, low-pass, clamp into the hand model's range of motion.  A rejected frame returns the last
 good output unchanged (``None`` before the first), so a tracker glitch never moves the hand.
+
+Input checks that raise (a bad call, not a bad frame): landmarks of the other hand (the median palm-side score
+of the first good frames, see :func:`~orca.retarget.normalise.palm_side_score`) and landmarks in millimetres.
+A hand whose bones the calibration refuses says why (``last_error``, and one warning on ``orca.retarget``).
+Without ``t`` the frames are taken as ``1 / assumed_fps`` apart, so an offline call is deterministic.
 """
 
 from __future__ import annotations
 
+import logging
 import math
-import time
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -26,11 +31,17 @@ from orca.core.types import HandFrame, OrcaJointPositions
 from orca.errors import ConfigError, OrcaError
 from orca.retarget.config import KeyVectorConfig
 from orca.retarget.filters import LowPass, OneEuroFilter
-from orca.retarget.normalise import BadFrameError, BoneCalibrator, normalise_landmarks
+from orca.retarget.normalise import BadFrameError, BoneCalibrator, normalise_landmarks, palm_side_score
 from orca.retarget.objective import KeyVectorObjective, RobotGeometry, objective_keypoints
 from orca.retarget.solver import solve
 
 _WRIST = JOINT_INDEX["wrist"]
+log = logging.getLogger("orca.retarget")
+#: good frames whose median palm-side score decides the hand's side, and the score below which it is the other
+HAND_CHECK_FRAMES = 15
+WRONG_HAND_SCORE_M = -0.005
+#: wrist → middle knuckle longer than this (m) is no hand in metres (a human's is ~0.09)
+MAX_PALM_M = 0.5
 
 
 def default_config_path() -> Path:
@@ -96,6 +107,9 @@ class Retargeter:
         self.last_solve = None
         self.last_local: np.ndarray | None = None
         self._bones_version = -1
+        self._side_scores: list[float] | None = []  # None once the side was confirmed
+        self._warned_calibration = False
+        self._auto_t = (0.0, 0)  # (base, n): a frame without a time is at base + n / assumed_fps
 
     # --- construction ---------------------------------------------------------------------------------------
     @classmethod
@@ -138,6 +152,8 @@ class Retargeter:
         returns None until ``calibration_frames`` good frames were seen.  The hand holds its last pose meanwhile."""
         self._calibrator.reset()
         self._last = None
+        self._side_scores = []
+        self._warned_calibration = False
         if self._filter is not None:
             self._filter.reset()
 
@@ -183,11 +199,13 @@ class Retargeter:
             self.rejected += 1
             self.last_error = str(e)
             return None
+        self._check_side(local)
         self.frames += 1
         if self._filter is not None:
             local = self._filter(local, t)
         self.last_local = local
         if not self._calibrator.add(local):
+            self._explain_calibration()
             return None
         if self._bones_version != self._calibrator.version:
             self.objective.set_bones(self._calibrator.lengths)
@@ -233,9 +251,53 @@ class Retargeter:
                 raise OrcaError(
                     f"retarget() needs a HandFrame or a (21, 3) array of landmarks in metres, got shape {points.shape}"
                 )
-        if t is None or not math.isfinite(t):
-            t = time.monotonic()
+        if t is None or not math.isfinite(t):  # not the wall clock: the same inputs give the same outputs
+            t = self._auto_t[0] + self._auto_t[1] / self.config.assumed_fps
+            self._auto_t = (self._auto_t[0], self._auto_t[1] + 1)
+        else:
+            self._auto_t = (float(t), 1)  # a frame without a time comes 1/assumed_fps after this one
+        palm = float(np.linalg.norm(points[9] - points[0])) if np.all(np.isfinite(points[[0, 9]])) else 0.0
+        if palm > MAX_PALM_M:
+            unit = "millimetres" if palm > 20 else "centimetres"
+            raise OrcaError(
+                f"the landmarks put the wrist {palm:.3g} m from the middle knuckle (a human hand: ~0.09 m): they look "
+                f"like {unit}; pass metres (divide by {1000 if unit == 'millimetres' else 100})"
+            )
         return points, float(t), forearm
+
+    def _check_side(self, local: np.ndarray) -> None:
+        """Raise once the first good frames show the other hand (their fingers bend away from this side's palm)."""
+        scores = self._side_scores
+        if scores is None:
+            return
+        scores.append(palm_side_score(local))
+        if len(scores) < HAND_CHECK_FRAMES:
+            return
+        median = float(np.median(scores))
+        if median >= WRONG_HAND_SCORE_M:
+            self._side_scores = None
+            return
+        other = "left" if self.side == "right" else "right"
+        self._side_scores = []
+        self._calibrator.reset()
+        self._last = None
+        raise OrcaError(
+            f"these are a {other} hand's landmarks (the fingers bend {-median * 1e3:.0f} mm away from the palm of a "
+            f"{self.side} hand) fed to the {self.side}-hand retargeter: use Retargeter.from_config('{other}') / "
+            f"hand.side={other}, or mirror x (a mirrored camera swaps hands)"
+        )
+
+    def _explain_calibration(self) -> None:
+        """Say why calibration does not finish when the calibrator refuses the operator's bones."""
+        cal = self._calibrator
+        if cal.last_refusal is None or cal.ready:
+            return
+        self.last_error = f"calibration is waiting: {cal.last_refusal} (are the landmarks a human hand, in metres?)"
+        done, need = cal.progress
+        if not self._warned_calibration and cal.refused >= max(need, 1):
+            self._warned_calibration = True
+            log.warning("retargeter not calibrating: %d frames refused, %d/%d good; the latest: %s",
+                        cal.refused, done, need, self.last_error)  # fmt: skip
 
     def _wrist(self, forearm: np.ndarray | None) -> float:
         if forearm is None or self.config.wrist == "neutral":
@@ -246,4 +308,5 @@ class Retargeter:
         return self.kinematics.wrist_angle_for_forearm(self.geometry.rotation @ f)
 
     def stats(self) -> dict[str, float]:
-        return {"frames": float(self.frames), "rejected": float(self.rejected)}
+        return {"frames": float(self.frames), "rejected": float(self.rejected),
+                "calibration_refused": float(self._calibrator.refused)}  # fmt: skip
