@@ -6,3 +6,4 @@ hand: right
 glove_ids: {}          # bidex: {right: "<serial>", left: "<serial>"} (lowercase hex)
 bidex_layout: windows  # bidex: windows | linux (the SDK's raw-skeleton node order)
 max_age_s: 0.2
+max_message_bytes: 65536   # larger messages are dropped and counted (dropped_oversize); the stream goes on

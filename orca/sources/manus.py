@@ -26,6 +26,12 @@ class ManusConfig(ComponentConfig):
     glove_ids: dict[str, str] = Field(default_factory=dict, description="bidex: {right: <serial>, left: <serial>}")
     bidex_layout: Literal["windows", "linux"] = Field("windows", description="bidex: the SDK's node order")
     max_age_s: float = Field(0.2, gt=0, description="drop frames older than this (bridge clock vs host)")
+    max_message_bytes: int = Field(64 * 1024, ge=1024, description="drop (and count) larger messages")
+
+
+#: what libzmq itself refuses: it closes the connection of a peer that sends more, so this only bounds memory
+#: (RCVHWM x this); the much smaller ``max_message_bytes`` is enforced here, one message at a time
+_ZMQ_MAX_MESSAGE_BYTES = 16 * 1024 * 1024
 
 
 @register("source", "manus")
@@ -53,7 +59,9 @@ class ManusSource(StreamSource):
             endpoint = self.config.endpoint or "tcp://127.0.0.1:8000"
         self._sock.setsockopt(zmq.RCVHWM, 64)
         self._sock.setsockopt(zmq.LINGER, 0)
-        self._sock.setsockopt(zmq.MAXMSGSIZE, 64 * 1024)  # a flood of huge messages is refused by libzmq itself
+        # not max_message_bytes: libzmq drops the whole connection on a larger message, and a PUB or PUSH peer's
+        # reconnect then loses the stream (0 of the next 300 good frames arrived); one oversize message is one drop
+        self._sock.setsockopt(zmq.MAXMSGSIZE, max(_ZMQ_MAX_MESSAGE_BYTES, self.config.max_message_bytes))
         self._sock.connect(endpoint)
         self.endpoint = endpoint
         self._running = True
@@ -75,6 +83,9 @@ class ManusSource(StreamSource):
             except zmq.ZMQError:
                 break
             self.counters.add("messages")
+            if len(data) > self.config.max_message_bytes:
+                self.counters.drop("oversize")
+                continue
             self._handle(data)
         self._sock.close(0)
 

@@ -171,3 +171,33 @@ def test_the_bridge_encoder_and_the_python_decoder_agree(tmp_path):
     assert f.node_ids.tolist() == [1000, 1001, 1002, 1003] and f.parent_ids.tolist() == [0, 1000, 1000, 1000]
     np.testing.assert_allclose(f.positions[:, 2], [1, 1 / 2, 1 / 3, 1 / 4], rtol=1e-6)
     np.testing.assert_allclose(f.ergonomics, 1.5 * np.arange(20))
+
+
+@pytest.mark.parametrize("protocol", ["orca", "bidex"])
+def test_one_oversize_message_is_dropped_and_counted_and_the_stream_goes_on(ctx, protocol):
+    """A message over 64 KB (a bridge bug, a hostile peer) is one dropped message, not a dead link."""
+    ctx_z = zmq.Context.instance()
+    sock = ctx_z.socket(zmq.PUB if protocol == "orca" else zmq.PUSH)
+    sock.setsockopt(zmq.SNDTIMEO, 2000)  # a PUSH with no peer left would block for ever
+    port = sock.bind_to_random_port("tcp://127.0.0.1")
+    src = _start(ctx, endpoint=f"tcp://127.0.0.1:{port}", protocol=protocol)
+    try:
+        if protocol == "orca":
+            base = _joined(sock, src)
+        else:
+            sock.send_string(bidex_message(0.0))
+            assert read_until(src, 1)
+            base = src.stats()
+        sock.send(b"\x00" * (64 * 1024 + 1))
+        for k in range(300):
+            msg = manus_frame(0.1, sequence=1000 + k, t_publish_ns=time.time_ns()) if protocol == "orca" else (
+                bidex_message(0.1).encode())  # fmt: skip
+            sock.send(msg)
+            time.sleep(0.001)
+        assert wait_for(lambda: _delta(src.stats(), base).get("messages", 0) >= 301, 10), _delta(src.stats(), base)
+        s = _delta(src.stats(), base)
+    finally:
+        src.stop()
+        sock.close(0)
+    assert s["dropped_oversize"] == 1
+    assert s["frames"] == 300, s
