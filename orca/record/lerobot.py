@@ -137,6 +137,9 @@ class LeRobotRecorder(Recorder):
 
     # --- lifecycle -----------------------------------------------------------------------------------------
     def start(self) -> None:
+        from orca.record.children import die_with_parent
+
+        die_with_parent()  # LeRobot's per-camera encoder processes must not outlive a killed recorder
         if self.config.push_to_hub and self.repo_id.startswith("local/"):
             raise ConfigError("recorder.push_to_hub needs a Hub repo id: set recorder.repo_id=<your-hf-user>/<name>")
         fps = self.contract.fps
