@@ -81,10 +81,16 @@ def main(argv: list[str] | None = None) -> int:
 
     from orca.errors import OrcaError
 
+    args = list(argv if argv is not None else sys.argv[1:])
+    while args and args[0] in ("-v", "--verbose"):  # `orca -v CMD ...`: the libraries' own output too
+        from orca.verbosity import set_verbose
+
+        set_verbose()
+        args.pop(0)
     _load_plugins()
     try:
         # without standalone mode click returns a command's typer.Exit(code) instead of raising it
-        rc = app(args=argv if argv is not None else sys.argv[1:], standalone_mode=False)
+        rc = app(args=args, standalone_mode=False)
     except OrcaError as e:
         typer.echo(f"orca: error: {e}", err=True)
         return 2

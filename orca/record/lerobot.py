@@ -140,6 +140,9 @@ class LeRobotRecorder(Recorder):
         from orca.record.children import die_with_parent
 
         die_with_parent()  # LeRobot's per-camera encoder processes must not outlive a killed recorder
+        from orca.verbosity import quiet_native_logs
+
+        quiet_native_logs()  # SVT-AV1 prints ~20 info lines per encoded video otherwise (orca -v shows them)
         if self.config.push_to_hub and self.repo_id.startswith("local/"):
             raise ConfigError("recorder.push_to_hub needs a Hub repo id: set recorder.repo_id=<your-hf-user>/<name>")
         fps = self.contract.fps

@@ -46,6 +46,9 @@ class HandTracker:
         min_tracking_confidence: float = 0.5,
         swap_handedness: bool = False,
     ) -> None:
+        from orca.verbosity import native_stderr_silenced, quiet_native_logs
+
+        quiet_native_logs()  # before MediaPipe loads: its glog/TFLite start-up lines only with `orca -v`
         from mediapipe.tasks.python import BaseOptions, vision
 
         options = vision.HandLandmarkerOptions(
@@ -56,7 +59,9 @@ class HandTracker:
             min_hand_presence_confidence=min_presence_confidence,
             min_tracking_confidence=min_tracking_confidence,
         )
-        self._landmarker = vision.HandLandmarker.create_from_options(options)
+        with native_stderr_silenced():  # ~15 lines of TFLite/XNNPACK start-up; replayed if creation fails
+            self._landmarker = vision.HandLandmarker.create_from_options(options)
+        self._quiet_first = True  # the first inference logs its feedback-manager warnings too
         self._swap = swap_handedness
         self._last_ms = -1
 
@@ -67,7 +72,14 @@ class HandTracker:
         ms = max(int(round(timestamp_s * 1000.0)), self._last_ms + 1)
         self._last_ms = ms
         image = mp.Image(image_format=mp.ImageFormat.SRGB, data=np.ascontiguousarray(rgb))
-        result = self._landmarker.detect_for_video(image, ms)
+        if self._quiet_first:
+            from orca.verbosity import native_stderr_silenced
+
+            self._quiet_first = False
+            with native_stderr_silenced():
+                result = self._landmarker.detect_for_video(image, ms)
+        else:
+            result = self._landmarker.detect_for_video(image, ms)
         out = []
         for world, img, cats in zip(result.hand_world_landmarks, result.hand_landmarks, result.handedness, strict=True):
             label = cats[0].category_name.lower()
@@ -87,7 +99,10 @@ class HandTracker:
     def close(self) -> None:
         lm, self._landmarker = getattr(self, "_landmarker", None), None
         if lm is not None:
-            lm.close()
+            from orca.verbosity import native_stderr_silenced
+
+            with native_stderr_silenced():  # its accelerators say goodbye on fd 2
+                lm.close()
 
 
 def draw_landmarks(bgr: np.ndarray, detections: list[Detection], *, mirror: bool = False) -> np.ndarray:
