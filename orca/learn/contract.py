@@ -105,6 +105,8 @@ class ObservationContract:
         names = tuple(state.get("names") or JOINT_NAMES) if state else JOINT_NAMES
         if isinstance(names, Mapping):  # lerobot sometimes nests {"motors": [...]}
             names = tuple(next(iter(names.values())))
+        # lerobot robots name motor features '<joint>.pos' (the plugin's lerobot-record datasets): the joint is the stem
+        names = tuple(str(n)[: -len(".pos")] if str(n).endswith(".pos") else str(n) for n in names)
         return cls(fps=int(fps), task=task, cameras=tuple(cams), joint_names=tuple(names))
 
     # --- LeRobot schema ------------------------------------------------------------------------------------

@@ -103,3 +103,12 @@ def test_task_fps_prefers_record_then_camera_rate():
     assert task_fps({}) == 30
     with pytest.raises(ConfigError, match="whole number"):
         task_fps({"render_fps": 29.97})
+
+
+def test_contract_reads_lerobot_robot_joint_names_with_the_pos_suffix():
+    """Datasets recorded by `lerobot-record --robot.type=orca_hand` name state features '<joint>.pos'."""
+    from orca.core.joints import JOINT_NAMES
+    from orca.learn.contract import ObservationContract
+
+    feats = {"observation.state": {"dtype": "float32", "shape": [17], "names": [f"{j}.pos" for j in JOINT_NAMES]}}
+    assert ObservationContract.from_features(feats, fps=30).joint_names == JOINT_NAMES
