@@ -56,6 +56,8 @@ def main() -> None:
     ap.add_argument("--demos", type=int, default=10)
     ap.add_argument("--rollouts", type=int, default=10, help="rollouts per checkpoint (the first held-out seeds)")
     ap.add_argument("--final-rollouts", type=int, default=50, help="rollouts of the last checkpoint")
+    ap.add_argument("--eval-every", type=int, default=2000,
+                    help="also evaluate the checkpoints at multiples of this step (success against training steps)")
     ap.add_argument("--episode-s", type=float, default=10.0, help="longest demonstration / rollout (s)")
     ap.add_argument("--steps", type=int, default=None, help="override the size's training steps")
     ap.add_argument("--camera", type=int, default=None, help="override the size's camera size (px, square)")
@@ -139,7 +141,7 @@ def main() -> None:
     # 3. closed-loop evaluation: every checkpoint on the first --rollouts held-out seeds (success against training
     #    steps), the last one on --final-rollouts seeds; evaluations already done are reused
     evals = dict(prev.get("evals") or {})
-    for ck in _checkpoints(run):
+    for ck in [c for c in _checkpoints(run) if c == step or c % args.eval_every == 0]:
         n = args.final_rollouts if ck == step else args.rollouts
         evals[str(ck)] = _evaluate(run, ck, n, args, out, evals.get(str(ck)) or {})
         results["evals"] = dict(sorted(evals.items(), key=lambda kv: int(kv[0])))

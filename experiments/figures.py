@@ -47,8 +47,8 @@ def dataset_strip(root: Path, out: Path, episodes: int = 3, per_episode: int = 4
     return out
 
 
-def rollout_strip(report: Path, out: Path, frames: int = 5) -> Path:
-    """Frames of the first successful rollout (or the first one) from its video."""
+def rollout_strip(report: Path, out: Path, frames: int = 5, success: bool = True) -> Path | None:
+    """Frames of the first successful (``success``) or failed rollout from its video; None when there is none."""
     import av
     import matplotlib
 
@@ -57,7 +57,9 @@ def rollout_strip(report: Path, out: Path, frames: int = 5) -> Path:
 
     rep = json.loads(report.read_text())
     eps = rep["per_episode"]
-    ep = next((e for e in eps if e["success"]), eps[0])
+    ep = next((e for e in eps if bool(e["success"]) == success), None)
+    if ep is None:
+        return None
     with av.open(ep["video"]) as c:
         imgs = [f.to_ndarray(format="rgb24") for f in c.decode(video=0)]
     pick = np.linspace(0, len(imgs) - 1, frames).astype(int)
@@ -113,6 +115,44 @@ def checkpoints_figure(results: dict, out: Path) -> Path | None:
     return out
 
 
+def success_by_steps_figure(results: dict, out: Path, extra: dict | None = None) -> Path | None:
+    """Success rate (with its Wilson 95 % interval) of every evaluated checkpoint against its training step."""
+    evals = dict(results.get("evals") or {})
+    for k, v in (extra or {}).items():  # more checkpoints (experiments/cube_ablations.py --steps)
+        evals.setdefault(k, v)
+    if not evals:
+        return None
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    steps = sorted(int(k) for k in evals)
+    rate = np.array([evals[str(k)]["success_rate"] for k in steps])
+    lo = np.array([evals[str(k)]["wilson95"][0] for k in steps])
+    hi = np.array([evals[str(k)]["wilson95"][1] for k in steps])
+    n = [evals[str(k)]["episodes"] for k in steps]
+    fig, ax = plt.subplots(figsize=(5.2, 3.4), dpi=110)
+    ax.errorbar(steps, 100 * rate, yerr=[100 * (rate - lo), 100 * (hi - rate)], fmt="o-", capsize=3, label="ACT")
+    for k, r, m in zip(steps, rate, n, strict=True):
+        ax.annotate(f"{round(r * m)}/{m}", (k, 100 * r), textcoords="offset points", xytext=(0, 8), ha="center",
+                    fontsize=7)  # fmt: skip
+    base = results.get("hold_baseline")
+    if base:
+        ax.axhline(100 * base["success_rate"], color="tab:gray", ls=":", label="hold still")
+    ax.axhline(90, color="tab:green", ls="--", lw=1, label="published 9/10")
+    ax.set_xlabel("training steps")
+    ax.set_ylabel("successful held-out rollouts (%)")
+    ax.set_ylim(-5, 105)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="lower right")
+    ax.set_title("success against training steps (error bars: Wilson 95 %)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out)
+    plt.close(fig)
+    return out
+
+
 def _latest_report(exp: Path) -> Path | None:
     """The evaluation of the experiment's newest checkpoint (``results.json``), else ``eval/report.json``."""
     results = exp / "results.json"
@@ -137,9 +177,16 @@ def main() -> None:
         picture = checkpoints_figure(json.loads((exp / "results.json").read_text()), img / "learn_checkpoints.png")
         if picture is not None:
             print(picture)
+        abl = exp / "ablations.json"
+        extra = json.loads(abl.read_text()).get("checkpoints") if abl.is_file() else None
+        picture = success_by_steps_figure(json.loads((exp / "results.json").read_text()), img / "learn_success_steps.png",
+                                          extra)  # fmt: skip
+        if picture is not None:
+            print(picture)
     report = _latest_report(exp)
     if report is not None:
-        print(rollout_strip(report, img / "learn_rollout.png"))
+        print(rollout_strip(report, img / "learn_rollout.png", success=True))
+        print(rollout_strip(report, img / "learn_rollout_failure.png", success=False))
         plot = report.parent / "alignment.png"
         if plot.is_file():
             (img / "learn_eval_alignment.png").write_bytes(plot.read_bytes())
