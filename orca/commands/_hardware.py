@@ -5,7 +5,8 @@ Not a command plugin itself (the leading underscore keeps :mod:`orca.cli` from l
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from typing import Any
 
 import typer
@@ -36,3 +37,22 @@ def make_hand(overrides: Sequence[str], port: str, baudrate: int | None, calibra
 
 def echo(msg: str = "") -> None:
     typer.echo(msg)
+
+
+@contextmanager
+def stopping_safely(after_stop: Callable[[], str] | None = None) -> Iterator[None]:
+    """Run a command that torques motors so that SIGINT, SIGTERM, SIGHUP and SIGQUIT unwind it like Ctrl-C (its
+    ``finally`` switches torque off), then exit with 128 + the signal number and one line saying so (plus what
+    ``after_stop`` adds, e.g. what calibration was kept)."""
+    from orca.signals import StopSignal, stop_on_signals
+
+    with stop_on_signals():
+        try:
+            yield
+        except StopSignal as e:
+            extra = after_stop() if after_stop is not None else ""
+            try:  # after SIGHUP the terminal may be gone: the message is best effort, the exit code is not
+                typer.echo(f"orca: stopped by {e}; torque is off{'; ' + extra if extra else ''}", err=True)
+            except OSError:
+                pass
+            raise typer.Exit(e.exit_code) from None

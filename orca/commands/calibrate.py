@@ -18,7 +18,7 @@ def register(app: typer.Typer) -> None:
         """Calibrate the hand, e.g. `orca calibrate hand=feetech` (Ctrl-C keeps every finished step)."""
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-        from orca.commands._hardware import echo, make_hand
+        from orca.commands._hardware import echo, make_hand, stopping_safely
         from orca.core.joints import JOINT_NAMES
 
         from orca.core.joints import unknown_joint_message, unknown_joints
@@ -28,26 +28,27 @@ def register(app: typer.Typer) -> None:
         if wanted is not None and (not wanted or unknown_joints(wanted)):  # before touching the hand
             raise OrcaError(f"--joints {joints!r}: {unknown_joint_message(unknown_joints(wanted) or [joints])}")
         hand = make_hand(list(ctx.args), port, baudrate, calibration)
-        ok, msg = hand.connect()
-        echo(f"{msg} on {hand.port} ({hand.model.name}, {hand.model.family} at {hand.baudrate} baud)")
-        try:
-            with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
-                          TimeElapsedColumn()) as bar:  # fmt: skip
-                task = bar.add_task("calibrating", total=None)
+        with stopping_safely(lambda: what_was_kept(hand.calibration_path, hand.model)):
+            try:
+                ok, msg = hand.connect()
+                echo(f"{msg} on {hand.port} ({hand.model.name}, {hand.model.family} at {hand.baudrate} baud)")
+                with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
+                              TimeElapsedColumn()) as bar:  # fmt: skip
+                    task = bar.add_task("calibrating", total=None)
 
-                def progress(e) -> None:  # noqa: ANN001
-                    if e.kind == "started":
-                        bar.update(task, total=e.total)
-                    if e.kind in ("step_started", "step_skipped"):
-                        bar.update(task, description=f"step {e.step}/{e.total}: {e.message}"[:70])
-                    if e.kind in ("step_done", "step_skipped"):
-                        bar.update(task, completed=e.step)
-                    elif e.kind == "retry":
-                        bar.console.print(f"[yellow]{e.message}")
+                    def progress(e) -> None:  # noqa: ANN001
+                        if e.kind == "started":
+                            bar.update(task, total=e.total)
+                        if e.kind in ("step_started", "step_skipped"):
+                            bar.update(task, description=f"step {e.step}/{e.total}: {e.message}"[:70])
+                        if e.kind in ("step_done", "step_skipped"):
+                            bar.update(task, completed=e.step)
+                        elif e.kind == "retry":
+                            bar.console.print(f"[yellow]{e.message}")
 
-                data = hand.calibrate(force=force, joints=wanted, progress=progress)
-        finally:
-            hand.disconnect()
+                    data = hand.calibrate(force=force, joints=wanted, progress=progress)
+            finally:
+                hand.disconnect()
         echo(f"saved {hand.calibration_path}")
         echo(f"{'joint':<12} {'motor':>5} {'lower (rad)':>12} {'upper (rad)':>12} {'travel (deg)':>13}")
         import math
@@ -58,3 +59,27 @@ def register(app: typer.Typer) -> None:
                 echo(f"{j:<12} {mid:>5} {'-':>12} {'-':>12} {'-':>13}")
                 continue
             echo(f"{j:<12} {mid:>5} {lim.lower:>12.4f} {lim.upper:>12.4f} {math.degrees(lim.upper - lim.lower):>13.1f}")
+
+
+def what_was_kept(path, model) -> str:  # noqa: ANN001
+    """One line for an interrupted run: the calibration file as it is now, and where this run's steps wait."""
+    from pathlib import Path
+
+    from orca.hardware.calibration_store import CalibrationData, CalibrationFileError, progress_path
+
+    path = Path(path)
+    parts = []
+    try:
+        data = CalibrationData.load(path)
+        if data.is_complete_for(list(model.motor_ids)):
+            parts.append(f"kept {path} unchanged (the complete calibration of {data.updated or 'an earlier run'})")
+        else:
+            parts.append(f"kept {path} with steps {', '.join(map(str, sorted(data.steps_done))) or 'none'} finished")
+    except (OSError, CalibrationFileError):
+        parts.append(f"there is no usable calibration in {path}")
+    partial = progress_path(path)
+    if partial.exists():
+        parts.append(f"this run's finished steps are in {partial}: `orca calibrate` resumes them, --force starts over")
+    else:
+        parts.append("`orca calibrate` resumes after the last finished step")
+    return "; ".join(parts)

@@ -21,27 +21,28 @@ def register(app: typer.Typer) -> None:
         """Cycle all 17 joints between open and closed and log the motor temperatures."""
         from pathlib import Path
 
-        from orca.commands._hardware import echo, make_hand
+        from orca.commands._hardware import echo, make_hand, stopping_safely
         from orca.hardware.stress import stress_test
 
         hand = make_hand(list(ctx.args), port, baudrate, calibration)
-        hand.connect()
-        hand._require_map()
         folder = Path(out)
 
         def progress(c: int, n: int, tmax: float) -> None:
             echo(f"cycle {c}/{n}: hottest motor {tmax:.0f} °C")
 
-        try:
-            report = stress_test(
-                hand, cycles=cycles, move_s=move_s, dwell_s=dwell_s, abort_c=abort_c, progress=progress,
-                csv_path=folder / "stress.csv", plot_path=folder / "stress_temperature.png",
-            )  # fmt: skip
-        finally:
-            hand.disconnect()
+        with stopping_safely():
+            try:
+                hand.connect()
+                hand._require_map()
+                report = stress_test(
+                    hand, cycles=cycles, move_s=move_s, dwell_s=dwell_s, abort_c=abort_c, progress=progress,
+                    csv_path=folder / "stress.csv", plot_path=folder / "stress_temperature.png",
+                )  # fmt: skip
+            finally:
+                hand.disconnect()
         state = f"ABORTED: {report.reason}" if report.aborted else "completed"
         echo(f"{report.cycles_done}/{report.cycles_planned} cycles {state}; hottest {report.hottest_joint} at "
              f"{report.max_temperature_c:.0f} °C over {report.duration_s:.0f} s")  # fmt: skip
         echo(f"wrote {report.csv_path} and {report.plot_path}")
         if report.aborted:
-            raise typer.Exit(1)
+            raise typer.Exit(128 + report.signal if report.signal else 1)

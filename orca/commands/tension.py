@@ -17,12 +17,9 @@ def register(app: typer.Typer) -> None:
         wind_period_s: float = typer.Option(0.1, help="seconds between 0.1 rad winding steps"),
     ) -> None:
         """Wind every finger tendon to both stops, relax, then hold while you tighten the ratchets."""
-        from orca.commands._hardware import echo, make_hand
+        from orca.commands._hardware import echo, make_hand, stopping_safely
 
         hand = make_hand(list(ctx.args), port, baudrate, None)
-        ok, msg = hand.connect()
-        echo(f"{msg} on {hand.port}")
-        echo("The fingers will wind in and out under a low current limit: keep the hand free of objects.")
 
         def prompt(text: str) -> None:
             echo(text)
@@ -32,11 +29,15 @@ def register(app: typer.Typer) -> None:
         def progress(e) -> None:  # noqa: ANN001
             echo(f"[{e.phase}] {e.message}")
 
-        try:
-            report = hand.tension(prompt=prompt, progress=progress, hold=hold, stall_window_s=stall_window_s,
-                                  wind_period_s=wind_period_s)  # fmt: skip
-        finally:
-            hand.disconnect()
+        with stopping_safely():
+            try:
+                ok, msg = hand.connect()
+                echo(f"{msg} on {hand.port}")
+                echo("The fingers will wind in and out under a low current limit: keep the hand free of objects.")
+                report = hand.tension(prompt=prompt, progress=progress, hold=hold, stall_window_s=stall_window_s,
+                                      wind_period_s=wind_period_s)  # fmt: skip
+            finally:
+                hand.disconnect()
         echo(f"{'joint':<12} {'travel (rad)':>12} {'baseline':>9} {'verdict':>12}")
         for j in report.joints:
             echo(f"{j.joint:<12} {j.travel_rad:>12.3f} {j.baseline_rad:>9.3f} {j.verdict:>12}")

@@ -79,6 +79,8 @@ class Bus(abc.ABC):
         self.max_return_delay_s = max_return_delay_s
         self.stats = BusStats()
         self.alerts: dict[int, int] = {}
+        #: perf_counter() of the last packet put on the wire (the motors' bus watchdog counts silence from it)
+        self.last_write = 0.0
         self._rx = bytearray()
 
     # --- lifecycle -------------------------------------------------------------------------------------
@@ -186,6 +188,7 @@ class Bus(abc.ABC):
         """Put a packet that gets no reply on the wire (SYNC_WRITE, broadcast)."""
         self.stats.transactions += 1
         self.link.write(packet)
+        self.last_write = time.perf_counter()
 
     def _exchange(
         self, packet: bytes, expect: Sequence[int], rx_bytes: int, *, fast: bool = False, prefix: bytes = b""
@@ -199,6 +202,7 @@ class Bus(abc.ABC):
         if self._rx:
             self._rx.clear()
         self.link.write(prefix + packet if prefix else packet)
+        self.last_write = time.perf_counter()
         if not expect:
             return {}
         want = set(expect)

@@ -12,7 +12,9 @@ MCPs, all PIPs, then the wrist):
 4. once both limits of a motor exist they are validated against the hand model's travel baseline (too little
    travel -> re-drive with more current, ``retries`` times, then a clear rejection; far too much -> rejection);
 5. the calibration file is written atomically after every step, so an interrupted run keeps every finished step
-   and the next run resumes after it.
+   and the next run resumes after it.  While a *complete* calibration exists, the steps go to
+   ``<name>.partial.yaml`` instead and replace it only once the new calibration is finished: an interrupted
+   ``--force`` run keeps the old file working.
 
 Feetech motors count one turn (0..4095) only, so before a motor is driven its Homing_Offset is set to make the
 present position read mid-range, and afterwards the calibrated range is centred: no limit sits near the wrap.
@@ -20,17 +22,19 @@ present position read mid-range, and afterwards the calibrated range is centred:
 
 from __future__ import annotations
 
+import copy
 import math
 import time
 from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from orca.core.joints import JOINT_INDEX, JOINT_NAMES
 from orca.errors import OrcaError
-from orca.hardware.calibration_store import CalibrationData
+from orca.hardware.calibration_store import CalibrationData, CalibrationFileError, progress_path
 from orca.hardware.link import PortLostError
 
 TWO_PI = 2 * math.pi
@@ -235,7 +239,12 @@ def calibrate_hand(
             from orca.core.joints import unknown_joint_message
 
             raise CalibrationError(unknown_joint_message(bad))
-    data = None if force else hand.calibration
+    main = Path(hand.calibration_path)
+    partial = progress_path(main)
+    data = None if force else _resume(partial, model)
+    work = partial if data is not None or _complete_file(main, model) else main
+    if data is None and not force and hand.calibration is not None:
+        data = copy.deepcopy(hand.calibration)
     if data is None:
         data = CalibrationData.for_model(model)
     selected = set(joints) if joints else set(JOINT_NAMES)
@@ -248,7 +257,7 @@ def calibrate_hand(
         _check_feetech_offsets(hand, data)
     steps = [s for s in seq if set(s.joints) & selected]
     total = len(steps)
-    notify(CalibrationEvent("started", total=total, message=f"{total} steps, file {hand.calibration_path}"))
+    notify(CalibrationEvent("started", total=total, message=f"{total} steps, file {work}"))
     hand._torque = False
     try:
         if model.family == "feetech":
@@ -267,11 +276,11 @@ def calibrate_hand(
                 continue
             todo = {j: d for j, d in step.joints.items() if j in selected}
             notify(CalibrationEvent("step_started", n, total, message=", ".join(f"{j} {d}" for j, d in todo.items())))
-            _run_step(hand, data, todo, n, total, notify, release_s)
+            _run_step(hand, data, todo, n, total, notify, release_s, work)
             data.steps_done.append(step.step)
             data.complete = data.is_complete_for([model.motor_ids[JOINT_INDEX[j]] for j in JOINT_NAMES])
             _ratios(model, data)
-            data.save(hand.calibration_path)
+            data.save(work)
             notify(CalibrationEvent("step_done", n, total))
     except (KeyboardInterrupt, OrcaError, PortLostError) as e:
         _release(hand)
@@ -280,9 +289,30 @@ def calibrate_hand(
         raise
     chain.set_effort_limit(list(hand._effort_ma))
     _release(hand)
+    data.save(main)  # the finished run replaces the old calibration in one atomic rename
+    if partial.exists():
+        partial.unlink()
     hand.set_calibration(data)
-    notify(CalibrationEvent("done", total, total, message=f"saved {hand.calibration_path}"))
+    notify(CalibrationEvent("done", total, total, message=f"saved {main}"))
     return data
+
+
+def _complete_file(path: Path, model) -> bool:  # noqa: ANN001
+    """Whether ``path`` holds a complete calibration of ``model`` (one worth keeping until a new one is done)."""
+    try:
+        data = CalibrationData.load(path)
+    except (OSError, CalibrationFileError):
+        return False
+    return data.matches(model) is None and data.is_complete_for(list(model.motor_ids))
+
+
+def _resume(partial: Path, model) -> CalibrationData | None:  # noqa: ANN001
+    """The finished steps of an interrupted run that kept a complete calibration aside (None if there are none)."""
+    try:
+        data = CalibrationData.load(partial)
+    except (OSError, CalibrationFileError):
+        return None
+    return data if data.matches(model) is None else None
 
 
 def _ratios(model, data: CalibrationData) -> None:  # noqa: ANN001
@@ -318,7 +348,7 @@ def _check_feetech_offsets(hand, data: CalibrationData) -> None:  # noqa: ANN001
 
 
 def _run_step(hand, data: CalibrationData, todo: dict[str, str], n: int, total: int, notify: Progress,  # noqa: ANN001
-              release_s: float) -> None:  # fmt: skip
+              release_s: float, work: Path) -> None:  # fmt: skip
     model = hand.model
     p = model.calibration
     attempt = 0
@@ -361,7 +391,7 @@ def _run_step(hand, data: CalibrationData, todo: dict[str, str], n: int, total: 
                         lim.upper = None
                     else:
                         lim.lower = None
-                    data.save(hand.calibration_path)
+                    data.save(work)
                     raise CalibrationRejected(
                         f"{j} (motor {i}): {problem} after {p.retries} retries; check the tendon (it may be slack, "
                         "snagged or off its pulley), tension the hand with `orca tension`, and calibrate again"

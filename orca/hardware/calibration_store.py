@@ -42,6 +42,14 @@ def orca_home() -> Path:
     return Path(os.environ.get("ORCA_HOME", Path.home() / ".orca")).expanduser()
 
 
+def progress_path(path: Path | str) -> Path:
+    """Where a calibration run keeps its finished steps while a complete calibration is still in ``path``:
+    ``<name>.partial.yaml`` beside it, so an interrupted ``orca calibrate --force`` never replaces a working file
+    with a half-finished one."""
+    path = Path(path)
+    return path.with_name(f"{path.stem}.partial{path.suffix or '.yaml'}")
+
+
 def default_calibration_path(model: Any) -> Path:
     """Where a hand model's calibration lives unless told otherwise: ``$ORCA_HOME/calibration/<name>_<side>_<v>.yaml``."""
     return orca_home() / "calibration" / f"{model.name}_{model.side}_{model.version}.yaml"

@@ -199,6 +199,9 @@ DXL_MODE_EXTENDED_POSITION = 4
 DXL_MODE_CURRENT_BASED_POSITION = 5
 DXL_MODE_PWM = 16
 
+#: Bus_Watchdog address (20 ms units; reads 0xFF after it stopped the motor, writing 0 clears it).
+DXL_BUS_WATCHDOG = 98
+
 #: Hardware_Error_Status (70) bits.
 DXL_HW_VOLTAGE = 0x01
 DXL_HW_OVERHEAT = 0x04

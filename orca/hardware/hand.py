@@ -68,6 +68,9 @@ class HardwareOptions:
     overload_give_up_after: int = 5
     #: while holding for heat, block in the command path until cool (True) or drop the commands (False)
     thermal_block: bool = False
+    #: Dynamixel: with torque on, each motor stops by itself this long after the host's last packet (its Bus
+    #: Watchdog, 20 ms steps), the protection that still works after kill -9 or a pulled cable; 0 = off
+    bus_watchdog_s: float = 0.1
 
 
 _OPEN_HANDS: weakref.WeakSet[OrcaHand] = weakref.WeakSet()
@@ -185,7 +188,8 @@ class OrcaHand(BaseHand):
         )  # fmt: skip
         bus.open()
         try:
-            chain = MotorChain(bus, self.motor_ids, self.motor_models, fast_read=self.options.fast_read)
+            chain = MotorChain(bus, self.motor_ids, self.motor_models, fast_read=self.options.fast_read,
+                               watchdog_s=self.options.bus_watchdog_s)  # fmt: skip
             problems = chain.check()
             if problems:
                 raise MotorsMissingError(

@@ -27,6 +27,7 @@ from orca.hardware.protocol import feetech as ftp
 from orca.hardware.control_table import MotorModel
 
 TWO_PI = 2 * math.pi
+WATCHDOG_UNIT_S = 0.020  # Dynamixel Bus_Watchdog unit
 
 #: Mode names orca uses -> (Dynamixel mode with current control, without it, Feetech mode).
 MODES: dict[str, tuple[int, int, int]] = {
@@ -62,7 +63,8 @@ class MotorState:
 class MotorChain:
     """A fixed list of motor ids on one bus, read and commanded together."""
 
-    def __init__(self, bus: Bus, ids: Sequence[int], models: Sequence[MotorModel], *, fast_read: bool = True) -> None:
+    def __init__(self, bus: Bus, ids: Sequence[int], models: Sequence[MotorModel], *, fast_read: bool = True,
+                 watchdog_s: float = 0.0) -> None:  # fmt: skip
         if len(ids) != len(models):
             raise ValueError("one motor model per id")
         fams = {m.family for m in models}
@@ -96,6 +98,12 @@ class MotorChain:
         self._is_load = np.array([m.load_kind == "load" for m in self.models])
         self._vel_unit = np.array([m.velocity_unit for m in self.models])
         self._effort_cap_ma = np.full(self.n, np.nan)
+        #: the motors' own bus watchdog (Dynamixel Bus_Watchdog, 20 ms units): with torque on, a motor that hears
+        #: nothing for this long stops where it is, so a killed host (kill -9, a pulled cable) cannot leave the
+        #: hand driving.  0 = off; Feetech STS/HLS have no such register.
+        self.watchdog_units = (min(127, max(1, math.ceil(watchdog_s / WATCHDOG_UNIT_S)))
+                               if watchdog_s > 0 and self.family == "dynamixel" else 0)  # fmt: skip
+        self._watchdog_armed = False
 
     # --- discovery -------------------------------------------------------------------------------------
     def ping_all(self, retries: int = 1) -> dict[int, tuple[int, int] | None]:
@@ -353,8 +361,34 @@ class MotorChain:
         return out
 
     # --- commands --------------------------------------------------------------------------------------
+    @property
+    def watchdog_s(self) -> float:
+        """How long the motors wait after the host's last packet before they stop on their own (0 = never)."""
+        return self.watchdog_units * WATCHDOG_UNIT_S
+
+    def _watchdog_packets(self, value: int) -> bytes:
+        data = b"".join(bytes((i, value)) for i in self.ids)
+        return dxlp.instruction(dxlp.BROADCAST_ID, dxlp.SYNC_WRITE, dxlp.u16(ct.DXL_BUS_WATCHDOG) + dxlp.u16(1) + data)
+
+    def arm_watchdog(self) -> None:
+        """Arm the bus watchdog on every motor (a RAM register: allowed with torque on; reply-less)."""
+        if self.watchdog_units:
+            self.bus.send(self._watchdog_packets(0) + self._watchdog_packets(self.watchdog_units))
+            self._watchdog_armed = True
+
+    def _rearm_prefix(self) -> bytes:
+        """After a pause long enough for the watchdog to have stopped the motors (an operator prompt, a slow
+        step), clear and re-arm it ahead of the next goals: a stopped motor refuses goals until cleared."""
+        if not self._watchdog_armed or time.perf_counter() - self.bus.last_write < 0.5 * self.watchdog_s:
+            return b""
+        return self._watchdog_packets(0) + self._watchdog_packets(self.watchdog_units)
+
     def goal_packet(self, host_rad: np.ndarray, mask: np.ndarray | None = None) -> bytes:
-        """The SYNC_WRITE of goal positions (host frame, rad) for every motor (or the ``mask``ed ones)."""
+        """The SYNC_WRITE of goal positions (host frame, rad) for every motor (or the ``mask``ed ones), after a
+        watchdog re-arm when the bus was quiet for a while."""
+        return self._rearm_prefix() + self._goal_packet(host_rad, mask)
+
+    def _goal_packet(self, host_rad: np.ndarray, mask: np.ndarray | None = None) -> bytes:
         ticks = np.rint((np.asarray(host_rad, dtype=np.float64) - TWO_PI * self._turn) / self._step).astype(np.int64)
         sel = slice(None) if mask is None else np.asarray(mask, dtype=bool)
         if self.family == "feetech":
@@ -426,6 +460,8 @@ class MotorChain:
             todo = self.write_register("Torque_Enable", 1 if enabled else 0, todo, ack=True)
             if not todo:
                 break
+        if enabled:
+            self.arm_watchdog()
         return todo
 
     def torque_enabled(self, ids: Sequence[int] | None = None) -> dict[int, bool]:

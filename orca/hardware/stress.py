@@ -33,6 +33,8 @@ class StressReport:
     csv_path: Path | None = None
     plot_path: Path | None = None
     rows: list[list[float]] = field(default_factory=list)
+    #: the stop signal that interrupted the run (SIGINT, SIGTERM, SIGHUP, SIGQUIT), 0 if none
+    signal: int = 0
 
 
 def stress_test(
@@ -105,8 +107,10 @@ def stress_test(
                 progress(c, cycles, float(np.nanmax(report.rows[-1][3:])) if report.rows else float("nan"))
     except _Abort:
         pass
-    except KeyboardInterrupt:
-        report.aborted, report.reason = True, "interrupted (Ctrl-C)"
+    except KeyboardInterrupt as e:
+        signum = getattr(e, "signum", 0)  # orca.signals.StopSignal names the signal
+        report.aborted, report.reason = True, f"interrupted ({e})" if signum else "interrupted (Ctrl-C)"
+        report.signal = signum
     except (OrcaError, PortLostError) as e:
         report.aborted, report.reason = True, str(e)
     finally:

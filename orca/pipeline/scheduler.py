@@ -9,7 +9,7 @@ skips ahead instead of bursting to catch up.
 Deterministic mode swaps in a simulated clock that advances one period per tick with no sleeping, and reads
 blocking sources inline, so a run is reproducible and as fast as the machine allows.
 
-Shutdown (end of run, Ctrl-C, SIGTERM, or a node error): sinks go to their safe state first, then blocking
+Shutdown (end of run, Ctrl-C, SIGTERM, SIGHUP, SIGQUIT, or a node error): sinks go to their safe state first, then blocking
 threads are told to stop, then every node is stopped in reverse start order (recorders last, so they flush the
 final values).
 """
@@ -154,7 +154,8 @@ class Scheduler:
             self._stop.set()
 
     def run(self, *, max_ticks: int | None = None, duration_s: float | None = None) -> RunReport:
-        """Run until ``max_ticks``, ``duration_s``, a finished source, Ctrl-C or SIGTERM; returns the report."""
+        """Run until ``max_ticks``, ``duration_s``, a finished source or a stop signal (SIGINT, SIGTERM, SIGHUP,
+        SIGQUIT); returns the report."""
         restore = self._install_signals()
         restore_priority = self._raise_priority() if self.realtime and not self.deterministic else (lambda: None)
         error: BaseException | None = None
@@ -461,20 +462,12 @@ class Scheduler:
         return restore
 
     def _install_signals(self) -> Callable[[], None]:
-        if threading.current_thread() is not threading.main_thread():
-            return lambda: None
-        previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+        """SIGINT, SIGTERM, SIGHUP and SIGQUIT all stop the loop, so the sinks reach their safe state."""
+        from orca.signals import install
 
         def handler(signum: int, _frame: object) -> None:
             if self._stop.is_set() and signum == signal.SIGINT:
                 raise KeyboardInterrupt  # second Ctrl-C: stop waiting
             self.request_stop(f"{signal.Signals(signum).name} received")
 
-        for s in previous:
-            signal.signal(s, handler)
-
-        def restore() -> None:
-            for s, h in previous.items():
-                signal.signal(s, h)
-
-        return restore
+        return install(handler)

@@ -34,6 +34,11 @@ _PRESENT_NAMES = ("Present_PWM", "Present_Current", "Present_Load", "Present_Vel
                   "Present_Speed", "Present_Temperature", "Moving")
 
 
+#: Bus_Watchdog reads this (-1) after it stopped the motor; writing 0 clears it
+WATCHDOG_ERROR = 0xFF
+WATCHDOG_UNIT_S = 0.020
+
+
 def _sm(v: int, bit: int) -> int:
     """int -> sign-magnitude."""
     return (-v) | (1 << bit) if v < 0 else v
@@ -122,6 +127,10 @@ class EmulatedMotor:
         self.saturated_s = 0.0
         self.pending: tuple[int, bytes] | None = None  # REG_WRITE
         self.peak_current_ma = 0.0
+        #: wall-clock time of the last instruction packet this motor received (the bus watchdog counts from it)
+        self.last_contact = 0.0
+        #: when the bus watchdog last stopped this motor (None: never)
+        self.watchdog_tripped_at: float | None = None
         self._dirty = True
         self._rebase()
         self._hold_goal()
@@ -219,6 +228,24 @@ class EmulatedMotor:
 
     def _hold_goal(self) -> None:
         self._set("Goal_Position", self.present_raw())
+
+    # --- the bus watchdog (Dynamixel X, Bus_Watchdog 98 in 20 ms units) ---------------------------------
+    @property
+    def watchdog_tripped(self) -> bool:
+        return self.family == "dynamixel" and self.get("Bus_Watchdog") == WATCHDOG_ERROR
+
+    def check_watchdog(self, now: float) -> bool:
+        """Stop (goal = where the motor is, goal writes refused) when torque is on, the watchdog is armed and no
+        packet came for longer than it allows: what the firmware does when the host goes silent."""
+        if self.family != "dynamixel" or not self.powered or not self.torque:
+            return False
+        units = self.get("Bus_Watchdog")
+        if not 0 < units <= 127 or now - self.last_contact <= units * WATCHDOG_UNIT_S:
+            return False
+        self._hold_goal()
+        self._set("Bus_Watchdog", WATCHDOG_ERROR)
+        self.watchdog_tripped_at = now
+        return True
 
     def target_theta(self) -> float:
         goal = self._getr("goal")
@@ -423,6 +450,8 @@ class EmulatedMotor:
                 return 5  # partial register
             if not reg.writable:
                 return 7  # access
+            if reg.name.startswith("Goal_") and self.family == "dynamixel" and self.watchdog_tripped:
+                return 7  # the bus watchdog stopped the motor: goals are refused until Bus_Watchdog is cleared
             if reg.eeprom and self.family == "dynamixel" and self.torque:
                 return 7  # EEPROM locked while torque is on
             value = reg.decode(data[reg.address - address : reg.address - address + reg.size])

@@ -63,6 +63,8 @@ class EmulatorStats:
     bytes_rx: int = 0
     bytes_tx: int = 0
     baud_mismatch: int = 0
+    #: motors the bus watchdog stopped because the host went silent
+    watchdog_trips: int = 0
     by_instruction: dict[int, int] = field(default_factory=dict)
     #: instruction -> [request bytes, reply bytes] on the wire (what a loop costs, for benchmarks)
     bytes_by_instruction: dict[int, list[int]] = field(default_factory=dict)
@@ -377,6 +379,7 @@ class Emulator:
             with self._lock:
                 if time.perf_counter() - self._last_physics > 0.01:
                     self._advance_physics()
+                self._check_watchdogs(time.perf_counter())
 
     def _process(self, buf: bytearray, t_arrival: float) -> bytearray:
         parse = self.logic.parse
@@ -406,6 +409,7 @@ class Emulator:
         self._wire_free = rx_end
         with self._lock:
             self._advance_physics()
+            self._contact(pkt.id, t_arrival)
             outcome: Outcome = self.logic.handle(pkt)
             scheduled = []
             t = rx_end
@@ -437,6 +441,18 @@ class Emulator:
             with self._lock:
                 for action in outcome.after:
                     action()
+
+    def _contact(self, motor_id: int, t: float) -> None:
+        """A packet for ``motor_id`` (or a broadcast) arrived: it feeds that motor's bus watchdog."""
+        broadcast = 0xFE
+        for m in self.motors:
+            if motor_id == broadcast or m.id == motor_id:
+                m.last_contact = t
+
+    def _check_watchdogs(self, now: float) -> None:
+        for m in self.motors:
+            if m.check_watchdog(now):
+                self.stats.watchdog_trips += 1
 
     def _take(self, queue: list[tuple[int, set[int] | None]], ids: tuple[int, ...], rate: float) -> bool:
         for i, (count, want) in enumerate(queue):
