@@ -81,6 +81,10 @@ class Bus(abc.ABC):
         self.alerts: dict[int, int] = {}
         #: perf_counter() of the last packet put on the wire (the motors' bus watchdog counts silence from it)
         self.last_write = 0.0
+        #: a silence longer than this (s) between two writes sets :attr:`quiet_seen` (0 = not watched)
+        self.quiet_after_s = 0.0
+        #: the bus was silent long enough for the motors' watchdog to stop them (cleared by whoever re-arms it)
+        self.quiet_seen = False
         self._rx = bytearray()
 
     # --- lifecycle -------------------------------------------------------------------------------------
@@ -188,7 +192,13 @@ class Bus(abc.ABC):
         """Put a packet that gets no reply on the wire (SYNC_WRITE, broadcast)."""
         self.stats.transactions += 1
         self.link.write(packet)
-        self.last_write = time.perf_counter()
+        self._wrote()
+
+    def _wrote(self) -> None:
+        now = time.perf_counter()
+        if self.quiet_after_s and now - self.last_write > self.quiet_after_s:
+            self.quiet_seen = True
+        self.last_write = now
 
     def _exchange(
         self, packet: bytes, expect: Sequence[int], rx_bytes: int, *, fast: bool = False, prefix: bytes = b""
@@ -202,7 +212,7 @@ class Bus(abc.ABC):
         if self._rx:
             self._rx.clear()
         self.link.write(prefix + packet if prefix else packet)
-        self.last_write = time.perf_counter()
+        self._wrote()
         if not expect:
             return {}
         want = set(expect)

@@ -373,14 +373,19 @@ class MotorChain:
     def arm_watchdog(self) -> None:
         """Arm the bus watchdog on every motor (a RAM register: allowed with torque on; reply-less)."""
         if self.watchdog_units:
+            self.bus.quiet_after_s = 0.5 * self.watchdog_s
             self.bus.send(self._watchdog_packets(0) + self._watchdog_packets(self.watchdog_units))
+            self.bus.quiet_seen = False
             self._watchdog_armed = True
 
     def _rearm_prefix(self) -> bytes:
         """After a pause long enough for the watchdog to have stopped the motors (an operator prompt, a slow
         step), clear and re-arm it ahead of the next goals: a stopped motor refuses goals until cleared."""
-        if not self._watchdog_armed or time.perf_counter() - self.bus.last_write < 0.5 * self.watchdog_s:
+        if not self._watchdog_armed:
             return b""
+        if not self.bus.quiet_seen and time.perf_counter() - self.bus.last_write < self.bus.quiet_after_s:
+            return b""
+        self.bus.quiet_seen = False
         return self._watchdog_packets(0) + self._watchdog_packets(self.watchdog_units)
 
     def goal_packet(self, host_rad: np.ndarray, mask: np.ndarray | None = None) -> bytes:
@@ -412,6 +417,10 @@ class MotorChain:
     def _register_write(self, name: str, values: dict[int, int], *, ack: bool = False) -> list[int]:
         """Write ``name`` on several motors; returns ids that did not acknowledge (``ack``) or lack the register."""
         failed = []
+        if name.startswith("Goal_"):
+            rearm = self._rearm_prefix()  # a watchdog-stopped motor refuses every goal register
+            if rearm:
+                self.bus.send(rearm)
         groups: dict[tuple[int, int], dict[int, bytes]] = {}
         for i, v in values.items():
             model = self.models[self.index[i]]
@@ -456,12 +465,12 @@ class MotorChain:
         """Torque on/off with acknowledgement (re-sent to motors whose ack got lost); returns the ids that never
         confirmed."""
         todo = self.ids if ids is None else list(ids)
+        if enabled:
+            self.arm_watchdog()  # first: the acknowledged torque writes below then follow it on the wire
         for _ in range(max(1, attempts)):
             todo = self.write_register("Torque_Enable", 1 if enabled else 0, todo, ack=True)
             if not todo:
                 break
-        if enabled:
-            self.arm_watchdog()
         return todo
 
     def torque_enabled(self, ids: Sequence[int] | None = None) -> dict[int, bool]:
