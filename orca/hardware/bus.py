@@ -38,6 +38,9 @@ class BusStats:
     recovered: int = 0
     missing_replies: int = 0
     motor_errors: int = 0
+    #: well-formed packets that are not the answer to the request (wrong length or layout: a late reply to an
+    #: earlier request): refused, and the wait for the real answer goes on
+    rejected: int = 0
 
     def as_dict(self) -> dict[str, int]:
         return dict(self.__dict__)
@@ -140,7 +143,7 @@ class Bus(abc.ABC):
         """One instruction to one motor and its status packet, retried; None when it never answered."""
         pkt = self._instruction(motor_id, inst, params)
         for attempt in range(self.retries + 1):
-            got = self._exchange(pkt, (motor_id,), self._status_size(reply_params))
+            got = self._exchange(pkt, (motor_id,), self._status_size(reply_params), reply_len=reply_params)
             if motor_id in got:
                 if attempt:
                     self.stats.recovered += 1
@@ -155,7 +158,7 @@ class Bus(abc.ABC):
         todo = list(ids)
         for attempt in range(self.retries + 1):
             pkt = self._sync_read_packet(todo, address, length)
-            got = self._exchange(pkt, todo, len(todo) * self._status_size(length), prefix=prefix)
+            got = self._exchange(pkt, todo, len(todo) * self._status_size(length), prefix=prefix, reply_len=length)
             prefix = b""
             for i, (err, data) in got.items():
                 if len(data) == length:
@@ -201,9 +204,15 @@ class Bus(abc.ABC):
         self.last_write = now
 
     def _exchange(
-        self, packet: bytes, expect: Sequence[int], rx_bytes: int, *, fast: bool = False, prefix: bytes = b""
+        self, packet: bytes, expect: Sequence[int], rx_bytes: int, *, fast: bool = False, prefix: bytes = b"",
+        reply_len: int | Mapping[int, int] | None = None,
     ) -> dict[int, tuple[int, bytes]]:
         """Send ``prefix + packet`` in one write and collect one status packet per id in ``expect``.
+
+        Replies are matched by id *and* shape: ``reply_len`` is the params length each status packet must have (per
+        id, or one for all; a status carrying an error number may come without data), for a fast read the length
+        of the whole body.  A packet of another shape is the late answer to an earlier request: it is counted in
+        ``stats.rejected`` and never returned, so its bytes are never decoded with this request's layout.
 
         ``prefix`` holds packets that get no reply (a SYNC_WRITE of goals): sending them in the same write as the
         read request saves a USB transfer (and a scheduler wake-up) per tick; the wire carries them back to back.
@@ -225,10 +234,20 @@ class Bus(abc.ABC):
             if result == 1:
                 start = nxt
                 pid = pkt.id  # type: ignore[attr-defined]
+                if not self._is_status(pkt):
+                    continue
                 if fast and pid == dxl.BROADCAST_ID:
+                    if reply_len is not None and 1 + len(pkt.params) != reply_len:  # type: ignore[attr-defined]
+                        self.stats.rejected += 1
+                        continue
                     got[dxl.BROADCAST_ID] = (pkt.error, pkt.params)  # type: ignore[attr-defined]
                     break
                 if pid in want and pid not in got:
+                    n = reply_len.get(pid) if isinstance(reply_len, Mapping) else reply_len
+                    size = len(pkt.params)  # type: ignore[attr-defined]
+                    if n is not None and size != n and not (size == 0 and pkt.error):  # type: ignore[attr-defined]
+                        self.stats.rejected += 1
+                        continue
                     got[pid] = (pkt.error, pkt.params)  # type: ignore[attr-defined]
                     if len(got) == len(want):
                         break
@@ -253,6 +272,10 @@ class Bus(abc.ABC):
             self._note_error(i, err)
         return got
 
+    def _is_status(self, pkt: object) -> bool:
+        """Whether a parsed packet is a status packet (Feetech status and instruction packets look alike)."""
+        return True
+
     def _note_error(self, motor_id: int, err: int) -> None:
         if err:
             self.alerts[motor_id] = err
@@ -271,6 +294,9 @@ class DynamixelBus(Bus):
 
     def _parse(self, buf: bytearray, start: int, fast: bool) -> tuple[int, object, int]:
         return dxl.parse(buf, start, fast=fast)
+
+    def _is_status(self, pkt: object) -> bool:
+        return pkt.inst == dxl.STATUS  # type: ignore[attr-defined]
 
     def _note_error(self, motor_id: int, err: int) -> None:
         if motor_id == dxl.BROADCAST_ID:
@@ -355,18 +381,12 @@ class DynamixelBus(Bus):
         if pkt is None:  # the same request goes out every tick: build it once
             params = dxl.read_params(address, length) + bytes(ids)
             pkt = self._fast_packets[key] = dxl.instruction(dxl.BROADCAST_ID, dxl.FAST_SYNC_READ, params)
-        got = self._exchange(pkt, list(ids), dxl.fast_status_size([length] * len(ids)), fast=True, prefix=prefix)
+        body = (4 + length) * len(ids) - 2
+        got = self._exchange(pkt, list(ids), dxl.fast_status_size([length] * len(ids)), fast=True, prefix=prefix,
+                             reply_len=body)  # fmt: skip
         out = SyncResult()
         if dxl.BROADCAST_ID in got:
-            err0, params = got[dxl.BROADCAST_ID]
-            body = bytes((err0,)) + params
-            if len(body) == (4 + length) * len(ids) - 2:
-                out.raw = body
-            for err, i, data in dxl.split_fast(body, length):
-                if i in ids:
-                    out.data[i] = data
-                    out.errors[i] = err
-                    self._note_error(i, err)
+            self._take_fast(got[dxl.BROADCAST_ID], list(ids), length, out)
         missing = out.missing(ids)
         if missing:
             self.stats.retries += 1
@@ -377,6 +397,21 @@ class DynamixelBus(Bus):
             out.errors.update(rest.errors)
         return out
 
+    def _take_fast(self, reply: tuple[int, bytes], ids: list[int], lengths: int | list[int], out: SyncResult) -> None:
+        """Accept a fast read's body only with exactly the layout asked for: every motor in the order of the
+        request with its own length (a reply of another request split with this layout is garbage)."""
+        err0, params = reply
+        body = bytes((err0,)) + params
+        entries = dxl.split_fast(body, lengths)
+        if [i for _, i, _ in entries] != ids:
+            self.stats.rejected += 1
+            return
+        out.raw = body
+        for err, i, data in entries:
+            out.data[i] = data
+            out.errors[i] = err
+            self._note_error(i, err)
+
     def fast_bulk_read(self, items: Sequence[tuple[int, int, int]], *, prefix: bytes = b"") -> SyncResult:
         """FAST_BULK_READ: (id, address, length) per motor, answered in one packet; no retry (callers fall back)."""
         key = (0x9A, 0, tuple(items))
@@ -385,17 +420,11 @@ class DynamixelBus(Bus):
             params = b"".join(bytes((i,)) + dxl.read_params(a, n) for i, a, n in items)
             pkt = self._fast_packets[key] = dxl.instruction(dxl.BROADCAST_ID, dxl.FAST_BULK_READ, params)  # type: ignore[index]
         lengths = [n for _, _, n in items]
-        got = self._exchange(pkt, [i for i, _, _ in items], dxl.fast_status_size(lengths), fast=True, prefix=prefix)
+        got = self._exchange(pkt, [i for i, _, _ in items], dxl.fast_status_size(lengths), fast=True, prefix=prefix,
+                             reply_len=sum(4 + n for n in lengths) - 2)  # fmt: skip
         out = SyncResult()
         if dxl.BROADCAST_ID in got:
-            err0, params = got[dxl.BROADCAST_ID]
-            body = bytes((err0,)) + params
-            if len(body) == sum(4 + n for n in lengths) - 2:
-                out.raw = body
-            for err, i, data in dxl.split_fast(body, lengths):
-                out.data[i] = data
-                out.errors[i] = err
-                self._note_error(i, err)
+            self._take_fast(got[dxl.BROADCAST_ID], [i for i, _, _ in items], lengths, out)
         return out
 
     def bulk_read(self, items: Sequence[tuple[int, int, int]]) -> SyncResult:
@@ -405,7 +434,8 @@ class DynamixelBus(Bus):
         for attempt in range(self.retries + 1):
             params = b"".join(bytes((i,)) + dxl.read_params(a, n) for i, a, n in todo)
             pkt = dxl.instruction(dxl.BROADCAST_ID, dxl.BULK_READ, params)
-            got = self._exchange(pkt, [i for i, _, _ in todo], sum(dxl.status_size(n) for _, _, n in todo))
+            got = self._exchange(pkt, [i for i, _, _ in todo], sum(dxl.status_size(n) for _, _, n in todo),
+                                 reply_len={i: n for i, _, n in todo})  # fmt: skip
             for i, a, n in todo:
                 if i in got and len(got[i][1]) == n:
                     out.data[i], out.errors[i] = got[i][1], got[i][0]

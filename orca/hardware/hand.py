@@ -315,7 +315,7 @@ class OrcaHand(BaseHand):
             self._on_motors_lost(self.stale.stale(self.motor_ids, state.age_s))
         if state.error.any() and self.options.auto_recover:
             self._recover([i for i, e in zip(self.motor_ids, state.error, strict=True) if e])
-        event = self.thermal.update(self.motor_ids, state.temperature_c)
+        event = self.thermal.update(self.motor_ids, state.temperature_c, state.fresh)
         if event == "trip":
             self._thermal_trip(state)
         elif event == "clear":
@@ -570,6 +570,9 @@ class OrcaHand(BaseHand):
         out["thermal_trips"] = float(self.thermal.trips)
         out["fault_recoveries"] = float(self.overload.total)
         out["commands_held"] = float(self.commands_held)
+        if self.chain is not None:
+            self._implausible = self.chain.implausible
+        out["implausible_reads"] = float(getattr(self, "_implausible", 0))
         return out
 
 

@@ -29,6 +29,18 @@ from orca.hardware.control_table import MotorModel
 TWO_PI = 2 * math.pi
 WATCHDOG_UNIT_S = 0.020  # Dynamixel Bus_Watchdog unit
 
+# What a working motor can report (beyond it a reading is a read error, never a state):
+#: temperatures (°C): Dynamixel's Temperature_Limit tops out at 100 °C, Feetech's protection well below
+TEMP_RANGE_C = (0.0, 110.0)
+#: between two reads less than 0.5 s apart: a temperature moves at most this much (°C) ...
+TEMP_JUMP_C = 10.0
+#: ... and a position at most this much plus MAX_SPEED_RAD_S * dt (rad; finger motors turn ~11 rad/s unloaded,
+#: the emulator's sped-up physics up to 4x that)
+POS_JUMP_RAD = 0.5
+MAX_SPEED_RAD_S = 60.0
+#: a jump seen on this many reads in a row is real (a re-based frame, a motor that really heats that fast)
+CONFIRM_READS = 3
+
 #: Mode names orca uses -> (Dynamixel mode with current control, without it, Feetech mode).
 MODES: dict[str, tuple[int, int, int]] = {
     "current_based_position": (ct.DXL_MODE_CURRENT_BASED_POSITION, ct.DXL_MODE_EXTENDED_POSITION, ct.FT_MODE_POSITION),
@@ -104,6 +116,14 @@ class MotorChain:
         self.watchdog_units = (min(127, max(1, math.ceil(watchdog_s / WATCHDOG_UNIT_S)))
                                if watchdog_s > 0 and self.family == "dynamixel" else 0)  # fmt: skip
         self._watchdog_armed = False
+        #: readings refused as impossible (out of range or jumping faster than physics allows)
+        self.implausible = 0
+        ext = 256 * 4096  # Dynamixel extended position: ±256 turns
+        self._tick_lo = np.array([-ext if m.family == "dynamixel" else 0 for m in self.models], dtype=np.float64)
+        self._tick_hi = np.array([ext if m.family == "dynamixel" else m.steps_per_rev - 1 for m in self.models],
+                                 dtype=np.float64)  # fmt: skip
+        self._cand = np.full((self.n, 2), np.nan)  # a jumped-to (position rad, temperature) waiting for confirmation
+        self._votes = np.zeros(self.n, dtype=np.int64)
 
     # --- discovery -------------------------------------------------------------------------------------
     def ping_all(self, retries: int = 1) -> dict[int, tuple[int, int] | None]:
@@ -234,6 +254,61 @@ class MotorChain:
         self._last_t[idx] = t
         return raw + TWO_PI * self._turn[idx]
 
+    def _plausible(self, idx: np.ndarray, ticks: np.ndarray, temp: np.ndarray, t: float) -> np.ndarray:
+        """Which of these readings a working motor can give: in range, and no faster change than physics
+        allows since the last accepted one (unless the same jump is seen CONFIRM_READS times in a row).
+        The refused ones are counted in :attr:`implausible`; callers keep the motor's previous values."""
+        ticks = np.asarray(ticks, dtype=np.float64)
+        temp = np.asarray(temp, dtype=np.float64)
+        ok = (temp >= TEMP_RANGE_C[0]) & (temp <= TEMP_RANGE_C[1])
+        ok &= (ticks >= self._tick_lo[idx]) & (ticks <= self._tick_hi[idx])
+        raw = ticks * self._step[idx]
+        last = self._last_raw[idx]
+        dt = t - self._last_t[idx]
+        recent = ~np.isnan(last) & (dt < 0.5)
+        if recent.any():
+            d = raw - last
+            d = np.abs(d - TWO_PI * np.rint(d / TWO_PI))  # whole turns are wraps and re-based frames, not motion
+            last_temp = self._last.temperature_c[idx]
+            with np.errstate(invalid="ignore"):
+                jump = recent & ok & ((d > POS_JUMP_RAD + MAX_SPEED_RAD_S * dt)
+                                      | (np.abs(temp - last_temp) > TEMP_JUMP_C))  # fmt: skip
+            for j in np.flatnonzero(jump):
+                k = idx[j]
+                cand = self._cand[k]
+                dp = raw[j] - cand[0]
+                same = (abs(dp - TWO_PI * round(dp / TWO_PI)) <= POS_JUMP_RAD and abs(temp[j] - cand[1]) <= 3.0
+                        if not np.isnan(cand[0]) else False)  # fmt: skip
+                self._votes[k] = self._votes[k] + 1 if same else 1
+                self._cand[k] = (raw[j], temp[j])
+                if self._votes[k] >= CONFIRM_READS:
+                    jump[j] = False  # the same new value again and again: real
+            ok &= ~jump
+            self._votes[idx[ok]] = 0
+            self._cand[idx[ok]] = np.nan
+        bad = int(ok.size - np.count_nonzero(ok))
+        if bad:
+            self.implausible += bad
+        return ok
+
+    def _merge(self, ok: np.ndarray, t: float, pos: np.ndarray, vel: np.ndarray, cur: np.ndarray, load: np.ndarray,
+               temp: np.ndarray, volt: np.ndarray, err: np.ndarray) -> MotorState:
+        """A state from a read in which only the ``ok`` motors' values count (the others keep their last)."""
+        prev = self._last
+        if ok.all():
+            state = MotorState(t, pos, vel, cur, load, temp, volt, err, np.ones(self.n, dtype=bool),
+                               np.zeros(self.n))  # fmt: skip
+        else:
+            ages = np.where(ok, 0.0, prev.age_s + (t - prev.t if prev.t else np.inf))
+            state = MotorState(
+                t, np.where(ok, pos, prev.position), np.where(ok, vel, prev.velocity),
+                np.where(ok, cur, prev.current_ma), np.where(ok, load, prev.load),
+                np.where(ok, temp, prev.temperature_c), np.where(ok, volt, prev.voltage_v),
+                np.where(ok, err, prev.error), ok.copy(), ages,
+            )  # fmt: skip
+        self._last = state
+        return state
+
     # --- the indirect block (Dynamixel): current/load, position and temperature in 7 bytes per motor -------
     def probe_indirect(self) -> bool:
         """Use the indirect block if every motor already maps it (read-only: an EEPROM check)."""
@@ -269,7 +344,10 @@ class MotorChain:
             return None
         prev = self._last
         idx = np.arange(self.n)
-        pos = self._unwrap_many(idx, arr["pos"] * self._step, t)
+        temp = arr["temp"].astype(np.float64)
+        ok = self._plausible(idx, arr["pos"], temp, t)
+        pos = prev.position.copy()
+        pos[ok] = self._unwrap_many(idx[ok], arr["pos"][ok] * self._step[ok], t)
         dt = t - prev.t
         vel = (pos - prev.position) / dt if 0 < dt < 0.5 else np.zeros(self.n)
         vel = np.where(np.isnan(vel), 0.0, vel)  # velocity from successive positions (not in the 7-byte block)
@@ -280,10 +358,7 @@ class MotorChain:
             load = np.where(self._is_load, word / 1000.0, np.where(np.isnan(cap) | (cap == 0), 0.0, cur / cap))
         alert = (arr["err"] & 0x80).astype(np.int64)
         err = np.where(alert != 0, np.where(prev.error != 0, prev.error, 0x80), 0)
-        state = MotorState(t, pos, vel, cur, load, arr["temp"].astype(np.float64), prev.voltage_v.copy(), err,
-                           np.ones(self.n, dtype=bool), np.zeros(self.n))  # fmt: skip
-        self._last = state
-        return state
+        return self._merge(ok, t, pos, vel, cur, load, temp, prev.voltage_v.copy(), err)
 
     def _decode_fast(self, raw: bytes, t: float) -> MotorState | None:
         """Vectorised decode of a complete FAST_SYNC_READ of the 21-byte block from every motor."""
@@ -291,7 +366,10 @@ class MotorChain:
         if not np.array_equal(arr["id"], self._ids_arr):
             return None
         idx = np.arange(self.n)
-        pos = self._unwrap_many(idx, arr["pos"] * self._step, t)
+        temp = arr["temp"].astype(np.float64)
+        ok = self._plausible(idx, arr["pos"], temp, t)
+        pos = self._last.position.copy()
+        pos[ok] = self._unwrap_many(idx[ok], arr["pos"][ok] * self._step[ok], t)
         word = arr["cur"].astype(np.float64)
         cur = np.where(self._is_load, np.nan, word * self._cur_unit)
         cap = self._effort_cap_ma
@@ -300,12 +378,7 @@ class MotorChain:
         prev = self._last.error
         alert = (arr["err"] & 0x80).astype(np.int64)
         err = np.where(alert != 0, np.where(prev != 0, prev, 0x80), 0)
-        state = MotorState(
-            t, pos, arr["vel"] * self._vel_unit, cur, load, arr["temp"].astype(np.float64),
-            arr["volt"] * 0.1, err, np.ones(self.n, dtype=bool), np.zeros(self.n),
-        )  # fmt: skip
-        self._last = state
-        return state
+        return self._merge(ok, t, pos, arr["vel"] * self._vel_unit, cur, load, temp, arr["volt"] * 0.1, err)
 
     def _decode(self, res: SyncResult, t: float) -> MotorState:
         prev = self._last
@@ -334,6 +407,10 @@ class MotorChain:
                 temp[k] = data[7]
                 err[k] = data[9] | res.errors.get(i, 0)
                 word = _sm(data[13] | (data[14] << 8), 15)
+            kk = np.array([k])
+            if not self._plausible(kk, np.array([p]), np.array([float(data[20] if dxl else data[7])]), t)[0]:
+                temp[k], volt[k], err[k] = prev.temperature_c[k], prev.voltage_v[k], prev.error[k]
+                continue  # a read error: this motor keeps its last values and ages
             pos[k] = self._unwrap(k, p * self._step[k], t)
             vel[k] = v * self._vel_unit[k]
             if self._is_load[k]:

@@ -1,7 +1,8 @@
 """Safety policies of the real hand, each a small state machine fed by every state read.
 
-* :class:`ThermalPolicy`: at ``limit_c`` (default 70 °C) the hand holds with torque off (all motors by default, so a
-  hot finger does not leave the others fighting an object), latched until every motor is ``hysteresis_c`` below.
+* :class:`ThermalPolicy`: at ``limit_c`` (default 70 °C), read ``confirm_reads`` times in a row, the hand holds with
+  torque off (all motors by default, so a hot finger does not leave the others fighting an object), latched until
+  every motor is ``hysteresis_c`` below.
 * :class:`OverloadPolicy`: a motor that reports overload / electrical shock is rebooted (Dynamixel) or re-armed
   (Feetech), then its mode, effort cap, goal and torque are restored; rate-limited, and it gives up after a few.
 * :class:`StaleReadGuard`: a motor whose last good read is older than ``max_age_s`` must not be commanded from
@@ -36,25 +37,39 @@ class ThermalPolicy:
     latched: bool = False
     hot_ids: list[int] = field(default_factory=list)
     trips: int = 0
+    #: trip only on this many fresh readings in a row at the limit (one reading can be a read error)
+    confirm_reads: int = 3
+    _hot_reads: dict[int, int] = field(default_factory=dict)
 
     @property
     def resume_below_c(self) -> float:
         return self.limit_c - self.hysteresis_c
 
-    def update(self, ids: Sequence[int], temperatures: np.ndarray) -> str | None:
-        """Returns ``"trip"`` when the hold starts, ``"clear"`` when it ends, else None."""
+    def update(self, ids: Sequence[int], temperatures: np.ndarray, fresh: np.ndarray | None = None) -> str | None:
+        """Returns ``"trip"`` when the hold starts, ``"clear"`` when it ends, else None.  ``fresh`` says which
+        temperatures came from this read (a stale one never counts towards a trip)."""
         temps = np.asarray(temperatures, dtype=np.float64)
         if not self.latched and not (temps >= self.limit_c).any():
+            if self._hot_reads:
+                self._hot_reads.clear()
             return None  # the common case, kept cheap: it runs on every tick
         valid = ~np.isnan(temps)
         if not valid.any():
             return None
         if not self.latched:
-            hot = [i for i, t, v in zip(ids, temps, valid, strict=True) if v and t >= self.limit_c]
+            new = np.ones(len(temps), dtype=bool) if fresh is None else np.asarray(fresh, dtype=bool)
+            for i, t, v, f in zip(ids, temps, valid, new, strict=True):
+                if v and t >= self.limit_c:
+                    if f:
+                        self._hot_reads[i] = self._hot_reads.get(i, 0) + 1
+                else:
+                    self._hot_reads.pop(i, None)
+            hot = [i for i in ids if self._hot_reads.get(i, 0) >= self.confirm_reads]
             if hot:
                 self.latched = True
                 self.hot_ids = hot
                 self.trips += 1
+                self._hot_reads.clear()
                 return "trip"
             return None
         if float(np.nanmax(temps)) <= self.resume_below_c:

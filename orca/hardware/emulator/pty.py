@@ -164,6 +164,8 @@ class Emulator:
         self._last_physics = time.perf_counter()
         self._drop: list[tuple[int, set[int] | None]] = []  # (count, ids)
         self._corrupt: list[tuple[int, set[int] | None]] = []
+        self._late: list[tuple[int, set[int] | None]] = []
+        self._late_s = 0.0
         self.drop_rate = 0.0
         self.corrupt_rate = 0.0
         self.host_baud: int | None = None
@@ -324,6 +326,13 @@ class Emulator:
         with self._lock:
             self._drop.append((count, set(ids) if ids is not None else None))
 
+    def delay_replies(self, seconds: float, count: int = 1, ids: Iterable[int] | None = None) -> None:
+        """Send the next ``count`` replies ``seconds`` late (after the host gave up on them: it then reads them as
+        the answer to its next request unless it checks what they are)."""
+        with self._lock:
+            self._late_s = float(seconds)
+            self._late.append((count, set(ids) if ids is not None else None))
+
     def inject_overload(self, motor_id: int) -> None:
         bit = ct.DXL_HW_OVERLOAD if self.family == "dynamixel" else ct.FT_ERR_OVERLOAD
         with self._lock:
@@ -422,6 +431,8 @@ class Emulator:
                     k = self._rng.randrange(2, len(data))
                     data = data[:k] + bytes((data[k] ^ (1 << self._rng.randrange(8)),)) + data[k + 1 :]
                     self.stats.replies_corrupted += 1
+                if self._late and self._take(self._late, reply.motor_ids, 0.0):
+                    t += self._late_s
                 t = t + reply.delay_s + reply.inner_delay_s + len(data) * bit
                 scheduled.append((t, data))
         counts = self.stats.bytes_by_instruction.setdefault(pkt.inst, [0, 0])
