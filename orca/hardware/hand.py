@@ -35,6 +35,7 @@ from orca.hardware.link import PortLostError
 from orca.hardware.mapping import JointMotorMap
 from orca.hardware.motors import MotorChain, MotorsMissingError, MotorState
 from orca.hardware.safety import (
+    MotorFaultError,
     MotorsNotRespondingError,
     OverloadPolicy,
     StaleReadGuard,
@@ -443,10 +444,37 @@ class OrcaHand(BaseHand):
         state = self.read_state(goals)
         return OrcaJointPositions.from_array(jm.to_joint(state.position), model=self.model, rom="clamp")
 
+    def _clear_old_overheat(self) -> None:
+        """An overheat error latched by an earlier run (Dynamixel keeps it until a reboot, so every later torque-on
+        would be refused until a power cycle): reboot the motors that have cooled below the resume threshold and
+        say so; refuse, naming motor and temperature, while one is still hot."""
+        if self.model.family != "dynamixel":
+            return  # Feetech clears its overheat flag by itself once cool
+        chain = self._require_chain()
+        latched = [i for i, bits in chain.read_hardware_errors(list(self.motor_ids)).items() if bits & ct.DXL_HW_OVERHEAT]
+        if not latched:
+            return
+        state = chain.read_state()
+        for i in latched:
+            k = chain.index[i]
+            temp = float(state.temperature_c[k])
+            joint = JOINT_NAMES[k]
+            if not temp <= self.thermal.resume_below_c:  # NaN (no reading) counts as hot
+                raise MotorFaultError(
+                    f"motor {i} ({joint}) overheated earlier and is still at {temp:.0f} °C: torque stays off until it "
+                    f"is below {self.thermal.resume_below_c:.0f} °C (give the hand rest, then start again)"
+                )
+            if not chain.reboot(i):
+                raise MotorsNotRespondingError(f"motor {i} ({joint}) did not come back after a reboot: check its cable")
+            self._event(f"motor {i} ({joint}) had latched an overheat error from an earlier run; it has cooled to "
+                        f"{temp:.0f} °C, so it was rebooted and is engaged again")  # fmt: skip
+        chain.read_state()
+
     def _engage(self) -> None:
         """Mode and effort cap (torque off), goal = where each motor is, torque on: no jump."""
         chain = self._require_chain()
         chain.set_torque(False)
+        self._clear_old_overheat()
         chain.set_mode(self._mode)
         if self.options.indirect_read:
             chain.ensure_indirect()

@@ -156,7 +156,11 @@ def test_overheating_holds_with_torque_off_then_resumes_when_cool(calibrated):
     hand.on_event = events.append
     hand.enable_torque()
     emu.set_temperature(9, 75.0)  # middle_pip: above the 70 °C limit
-    hand.get_joint_position()
+    for reads in range(1, 10):  # a jump of 50 °C must be read again and again before it counts, then trips
+        hand.get_joint_position()
+        if hand.thermal.latched:
+            break
+    assert reads >= 3  # never on the first hot reading
     assert hand.thermal.latched and not any(m.torque for m in emu.motors)  # all motors hold, torque off
     assert "motor 9 at 75" in events[-1]
     goal = emu.motor(3).get("Goal_Position")
