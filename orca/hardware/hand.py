@@ -44,6 +44,9 @@ from orca.hardware.safety import (
 
 log = logging.getLogger("orca.hardware")
 
+#: how far outside its calibrated limits a relaxed motor may rest at connect (rad): tendon stretch and encoder noise
+FIT_TOLERANCE_RAD = 0.2
+
 
 class NotCalibratedError(OrcaError):
     """Joint-space calls need a calibration."""
@@ -133,6 +136,8 @@ class OrcaHand(BaseHand):
         self._last_state_t = 0.0
         self._lost = False
         self._bus_stats: dict[str, int] = {}
+        #: why the calibration file does not fit the motors found at connect (None: it fits, or there is none)
+        self.calibration_mismatch: str | None = None
 
     # --- events --------------------------------------------------------------------------------------------
     def _event(self, msg: str) -> None:
@@ -201,7 +206,7 @@ class OrcaHand(BaseHand):
             self._load_calibration()
             if self.options.indirect_read:
                 chain.probe_indirect()  # read-only; the mapping is written at the first torque-on if missing
-            chain.read_state()
+            self._check_fit(chain.read_state())
         except BaseException:
             bus.close()
             self.bus = self.chain = None
@@ -268,10 +273,40 @@ class OrcaHand(BaseHand):
                     f"reset; run `orca calibrate --joints {joint}`"
                 )
 
+    def _check_fit(self, state: MotorState) -> None:
+        """The calibration belongs to this hand only if every motor sits inside its calibrated range now (torque
+        is off at connect: a relaxed finger rests between its stops).  A file from another hand (same model, other
+        motors) fails this for most motors: the hand then counts as uncalibrated, with the reason, so `orca run`
+        refuses and `orca calibrate` can still measure it."""
+        self.calibration_mismatch = None
+        data = self.calibration
+        if data is None:
+            return
+        off = []
+        for k, (j, mid) in enumerate(zip(JOINT_NAMES, self.motor_ids, strict=True)):
+            lim = data.motors.get(mid)
+            p = float(state.position[k])
+            if lim is None or not lim.complete or not state.fresh[k]:
+                continue
+            if not lim.lower - FIT_TOLERANCE_RAD <= p <= lim.upper + FIT_TOLERANCE_RAD:  # type: ignore[operator]
+                off.append(f"{mid} ({j})")
+        if not off:
+            return
+        whose = ("it was made on another hand" if len(off) > len(self.motor_ids) // 2
+                 else "their tendons or motors changed since")  # fmt: skip
+        self.calibration_mismatch = (
+            f"calibration file {self.calibration_path} does not fit this hand: motors {', '.join(off)} rest outside "
+            f"their calibrated range ({whose}); run `orca calibrate --force` (or pass the calibration file of this "
+            "hand)"
+        )
+        self._event(self.calibration_mismatch)
+        self.map = None
+
     def set_calibration(self, data: CalibrationData | None) -> None:
         """Adopt ``data`` (anchors the motor frames to the calibrated limits)."""
         self.calibration = data
         self.map = None
+        self.calibration_mismatch = None
         if data is None:
             return
         chain = self.chain
@@ -293,6 +328,8 @@ class OrcaHand(BaseHand):
         return self.map is not None
 
     def _require_map(self) -> JointMotorMap:
+        if self.map is None and getattr(self, "calibration_mismatch", None):
+            raise CalibrationFileError(self.calibration_mismatch)
         if self.map is None:
             raise NotCalibratedError(
                 f"the hand has no complete calibration ({self.calibration_path}): run `orca calibrate "

@@ -154,3 +154,48 @@ def test_ctrl_c_mid_calibration_releases_torque_and_keeps_the_file(emulator_fact
     assert not any(m.torque for m in emu.motors)
     assert CalibrationData.load(path).steps_done == [1, 2]
     hand.disconnect()
+
+
+def test_an_interrupted_forced_run_keeps_the_complete_file_and_resumes_from_its_own(calibrated):
+    from orca.hardware.calibration_store import progress_path
+
+    emu, path = calibrated("dynamixel")
+    before = CalibrationData.load(path)
+    hand = OrcaHand(hand="dynamixel", port=emu.port, calibration_path=path)
+    hand.connect()
+
+    def press_ctrl_c(e):
+        if e.kind == "limit_recorded" and e.step == 3:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        hand.calibrate(force=True, progress=press_ctrl_c)
+    kept = CalibrationData.load(path)
+    assert kept.complete and kept.motors == before.motors  # the working calibration is untouched
+    partial = progress_path(path)
+    assert CalibrationData.load(partial).steps_done == [1, 2]  # this run's steps wait beside it
+    events = []
+    data = hand.calibrate(progress=events.append)  # resumes the forced run, not the old file
+    assert [e.step for e in events if e.kind == "step_skipped"] == [1, 2]
+    assert data.complete and not partial.exists() and CalibrationData.load(path).complete
+    hand.disconnect()
+
+
+def test_a_calibration_from_another_hand_is_refused_at_connect(calibration_file, emulator_factory, tmp_path):
+    """Same model, other motors: their present positions do not fit the calibrated ranges."""
+    import shutil
+
+    path = tmp_path / "other.yaml"
+    shutil.copy(calibration_file("dynamixel"), path)
+    emu = emulator_factory("dynamixel", seed=11)  # another physical hand: its stops lie elsewhere
+    hand = OrcaHand(hand="dynamixel", port=emu.port, calibration_path=path)
+    hand.connect()  # connecting is fine (`orca calibrate` must still work); driving it with this file is not
+    assert not hand.is_calibrated()
+    with pytest.raises(CalibrationFileError, match=r"does not fit this hand: motors .* outside .*another hand.*orca calibrate --force"):
+        hand.get_joint_position()
+    hand.disconnect()
+    from orca.cli import main
+
+    assert main(["run", "source=poses", "retargeter=none", "sink=real", f"sink.port={emu.port}",
+                 f"sink.calibration_path={path}", "pipeline.duration_s=0.5", "pipeline.status=false"]) == 2
+    assert not any(m.torque for m in emu.motors)
