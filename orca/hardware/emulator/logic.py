@@ -275,6 +275,12 @@ class FeetechLogic(_Logic):
             if level >= 1:
                 out.replies.append(self._status(m))
             out.after.append(lambda m=m: m.factory_reset(0x02))
+        elif inst == ft.REBOOT:
+            out.after.append(lambda m=m: self.on_reboot(m))  # no status packet: the servo just restarts
+        elif inst == ft.OFSCAL and len(p) == 2:
+            m.offset_calibrate(_u16(p, 0))
+            if level >= 1:
+                out.replies.append(self._status(m))
         return out
 
     def _broadcast(self, inst: int, p: bytes, out: Outcome) -> None:
@@ -305,3 +311,6 @@ class FeetechLogic(_Logic):
         elif inst == ft.ACTION:
             for m in self._each():
                 self._action(m, out)
+        elif inst == ft.REBOOT:
+            for m in self._each():
+                out.after.append(lambda m=m: self.on_reboot(m))

@@ -424,6 +424,21 @@ class EmulatedMotor:
         self.saved_eeprom = bytes(self.mem)
         self.power_cycle()
 
+    def offset_calibrate(self, target: int) -> None:
+        """Feetech OFSCAL (0x0B): set Homing_Offset so the present position reads ``target`` here; saved to
+        EEPROM whatever the Lock says (as the firmware does: the new frame survives power-off)."""
+        n = self.model.steps_per_rev
+        offset = ((self._ticks() - int(target) + n // 2) % n) - n // 2
+        offset = max(-2047, min(2047, offset))
+        self._set("Homing_Offset", offset)
+        reg = self.model.by_name["Homing_Offset"]
+        saved = bytearray(self.saved_eeprom)
+        saved[reg.address : reg.address + reg.size] = self.mem[reg.address : reg.address + reg.size]
+        self.saved_eeprom = bytes(saved)
+        self._dirty = True
+        if not self.torque:
+            self._hold_goal()
+
     def factory_reset(self, option: int) -> None:
         keep_id, keep_baud = self.id, self.get("Baud_Rate")
         self._load_mem(self.model.defaults())

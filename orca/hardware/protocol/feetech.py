@@ -18,6 +18,7 @@ READ = 0x02
 WRITE = 0x03
 REG_WRITE = 0x04
 ACTION = 0x05
+REBOOT = 0x08  # restart (RAM reloaded from EEPROM); no status packet
 RESET = 0x0A
 OFSCAL = 0x0B
 SYNC_READ = 0x82
