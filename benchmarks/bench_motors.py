@@ -20,6 +20,10 @@ Every driver holds the hand with torque on, at its current position, so the emul
 
 Run: ``PYTHONPATH=$PWD python benchmarks/bench_motors.py [--rounds 3 --seconds 3]`` (on a shared machine,
 ``nice -n -10`` in front keeps other jobs from dominating the figures).
+
+``--pipeline-s 60`` instead runs the whole ``orca run sink=real`` pipeline at 100 Hz (the default synthetic source
+and keyvector retargeter, then the bus alone) and prints its rate and overruns per minute beside the bus ceiling
+(the median ``orca hand`` tick) and each node's p50/p99, i.e. what the 10 ms tick spends where.
 """
 
 from __future__ import annotations
@@ -156,6 +160,48 @@ def run_orca_core(port: str, baud: int, seconds: float) -> list[float]:
     return laps
 
 
+#: ``--pipeline-s``: `orca run sink=real` with the default pipeline (synthetic source, keyvector retargeter), and
+#: with the bus alone (fixed poses, no retargeter), to show what a 100 Hz tick spends where
+PIPELINES = {
+    "default (synthetic + keyvector)": [],
+    "bus only (poses, no retargeter)": ["source=poses", "retargeter=none"],
+}
+
+
+def run_pipeline(port: str, baud: int, seconds: float, overrides: list[str]) -> dict:
+    """`orca run sink=real` at 100 Hz for ``seconds``: rate, overruns per minute, each node's p50/p99."""
+    from orca.config import compose
+    from orca.pipeline import build_pipeline
+
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "cal.yaml")
+        _stops_calibration(port, baud, path)
+        cfg = compose(["sink=real", f"sink.port={port}", f"sink.baudrate={baud}", f"sink.calibration_path={path}",
+                       f"pipeline.duration_s={seconds}", "pipeline.status=false", *overrides])  # fmt: skip
+        report = build_pipeline(cfg).run()
+    nodes = {n.name: (n.p50_ms, n.p99_ms) for n in report.nodes}
+    return {"rate_hz": report.rate_hz, "overruns_per_min": 60 * report.overruns / max(report.duration_s, 1e-9),
+            "tick_p50_ms": report.tick_p50_ms, "tick_p99_ms": report.tick_p99_ms, "nodes": nodes}  # fmt: skip
+
+
+def pipelines(baud: int, seconds: float) -> None:
+    ceiling = measure("orca hand", baud, 3.0)
+    print(f"bus ceiling at {baud / 1e6:g} Mbaud (orca hand tick, median): {1e3 / ceiling['p50_ms']:.0f} Hz "
+          f"(p50 {ceiling['p50_ms']:.2f} ms, p99 {ceiling['p99_ms']:.2f} ms)")
+    print()
+    print("| pipeline | rate | overruns / min | tick p50 / p99 | " + "node p50 / p99 (ms) |")
+    print("|---|---|---|---|---|")
+    for name, overrides in PIPELINES.items():
+        emu = EmulatorProcess(baud)
+        try:
+            r = run_pipeline(emu.port, baud, seconds, overrides)
+        finally:
+            emu.finish()
+        nodes = ", ".join(f"{k} {a:.2f} / {b:.2f}" for k, (a, b) in r["nodes"].items())
+        print(f"| {name} | {r['rate_hz']:.1f} Hz | {r['overruns_per_min']:.0f} | {r['tick_p50_ms']:.2f} / "
+              f"{r['tick_p99_ms']:.2f} ms | {nodes} |", flush=True)  # fmt: skip
+
+
 DRIVERS = {"orca chain": run_orca_chain, "orca hand": run_orca_hand, "orca_core 0.12.0": run_orca_core}
 
 
@@ -182,8 +228,17 @@ def main() -> None:
     ap.add_argument("--bauds", default="1000000,3000000")
     ap.add_argument("--drivers", default=",".join(DRIVERS))
     ap.add_argument("--plot", default="", help="also save a bar chart here (e.g. docs/img/hardware_loop_rate.png)")
+    ap.add_argument("--pipeline-s", type=float, default=0.0,
+                    help="instead: run `orca run sink=real` at 100 Hz this long per pipeline (overruns per minute "
+                         "beside the bus ceiling) at the first --bauds rate")  # fmt: skip
     args = ap.parse_args()
     bauds = [int(b) for b in args.bauds.split(",")]
+    if args.pipeline_s:
+        from _machine import machine
+
+        print(machine())
+        pipelines(bauds[0], args.pipeline_s)
+        return
     drivers = args.drivers.split(",")
     results: dict[tuple[int, str], list[dict]] = {}
     for r in range(args.rounds):

@@ -112,7 +112,7 @@ class MotorChain:
         self._effort_cap_ma = np.full(self.n, np.nan)
         #: the motors' own bus watchdog (Dynamixel Bus_Watchdog, 20 ms units): with torque on, a motor that hears
         #: nothing for this long stops where it is, so a killed host (kill -9, a pulled cable) cannot leave the
-        #: hand driving.  0 = off; Feetech STS/HLS have no such register.
+        #: hand driving.  0 = off; the Feetech control tables here have no such register.
         self.watchdog_units = (min(127, max(1, math.ceil(watchdog_s / WATCHDOG_UNIT_S)))
                                if watchdog_s > 0 and self.family == "dynamixel" else 0)  # fmt: skip
         self._watchdog_armed = False

@@ -132,3 +132,22 @@ def test_kill_9_the_bus_watchdog_stops_every_motor(calibrated):
     m = emu.motor(3)
     goal = m.get("Goal_Position")
     assert m.write(116, (goal + 500).to_bytes(4, "little", signed=True)) == 7  # stopped: goals are refused
+
+
+@pytest.mark.slow
+def test_orca_record_on_the_real_hand_leaves_torque_off_on_sighup(calibrated, tmp_path):
+    """`orca record` runs one pipeline for the whole session: a closed terminal stops it with torque off."""
+    from .test_cameras import _video
+
+    emu, path = calibrated("dynamixel")
+    top = _video(tmp_path / "top.mp4", (0, 0, 255))
+    wrist = _video(tmp_path / "wrist.mp4", (255, 0, 0))
+    proc, master = _spawn(["record", "task=cube", "source=poses", "task.camera_width=32", "task.camera_height=32",
+                           "recorder.episode_time_s=30", "recorder.end_on_success=false", "sink=real",
+                           f"sink.port={emu.port}", f"sink.calibration_path={path}",
+                           f"sink.cameras={{top:{top},wrist:{wrist}}}", f"recorder.root={tmp_path / 'ds'}",
+                           "recorder.num_episodes=3", "recorder.keyboard=false"])  # fmt: skip
+    _wait_torqued(emu, proc, 17, timeout_s=90)
+    time.sleep(0.5)
+    out = _stop(proc, master, "SIGHUP")
+    assert not any(m.torque for m in emu.motors), out
