@@ -259,6 +259,8 @@ def calibrate_hand(
     total = len(steps)
     notify(CalibrationEvent("started", total=total, message=f"{total} steps, file {work}"))
     hand._torque = False
+    chain.set_torque(False)
+    hand._clear_old_overheat()  # a flag latched by an earlier run (or another program) would refuse torque-on
     try:
         if model.family == "feetech":
             fresh = [

@@ -119,6 +119,7 @@ def tension_hand(
     report = TensionReport()
     try:
         chain.set_torque(False)
+        hand._clear_old_overheat()  # a flag latched by an earlier run would refuse torque-on
         chain.set_mode("current_based_position", ids)
         chain.set_effort_limit(calib.current_ma, ids)
         state = chain.read_state(ids)

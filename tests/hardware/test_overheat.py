@@ -33,3 +33,16 @@ def test_a_motor_still_hot_keeps_torque_off_with_a_message_saying_why(calibrated
         hand.enable_torque()
     assert not any(x.torque for x in emu.motors)
     hand.disconnect()
+
+
+def test_calibrate_clears_an_old_overheat_latch_too(emulator_factory, tmp_path):
+    """What orca_core's own calibration can leave behind: a motor latched overheated, cool by now."""
+    emu = emulator_factory("dynamixel", seed=4)
+    emu.motor(14).set_hw_error(ct.DXL_HW_OVERHEAT)
+    emu.set_temperature(14, 40)
+    hand = OrcaHand(hand="dynamixel", port=emu.port, calibration_path=tmp_path / "cal.yaml")
+    hand.connect()
+    data = hand.calibrate(joints=["thumb_abd"])
+    assert data.motors[14].complete and not emu.motor(14).hw_error
+    assert any("motor 14" in e and "rebooted" in e for e in hand.events)
+    hand.disconnect()
