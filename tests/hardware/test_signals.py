@@ -151,3 +151,26 @@ def test_orca_record_on_the_real_hand_leaves_torque_off_on_sighup(calibrated, tm
     time.sleep(0.5)
     out = _stop(proc, master, "SIGHUP")
     assert not any(m.torque for m in emu.motors), out
+
+
+def test_after_a_quiet_pause_the_watchdog_is_rearmed_and_goals_get_through(calibrated):
+    """An operator prompt longer than the watchdog stops the motors (as it should); the next command re-arms it."""
+    from orca.hardware.hand import OrcaHand
+
+    emu, path = calibrated("dynamixel")
+    hand = OrcaHand(hand="dynamixel", port=emu.port, calibration_path=path)
+    hand.connect()
+    hand.enable_torque()
+    assert all(m.get("Bus_Watchdog") == 5 for m in emu.motors)  # 0.1 s in 20 ms steps
+    time.sleep(0.4)  # nothing on the bus
+    assert all(m.watchdog_tripped for m in emu.motors)
+    from orca.core.joints import JOINT_INDEX
+
+    q = hand.get_joint_position().as_array().copy()
+    q[JOINT_INDEX["index_mcp"]] += 0.3
+    before = emu.motor(3).get("Goal_Position")
+    hand.set_joint_positions(q)
+    time.sleep(0.05)
+    assert not any(m.watchdog_tripped for m in emu.motors)
+    assert emu.motor(3).get("Goal_Position") != before  # the goal was accepted
+    hand.disconnect()
