@@ -52,6 +52,18 @@ def _orca_core_calibration(emu, folder: Path) -> str:  # noqa: ANN001
         hand.disconnect()
 
 
+def _re_engage(hand) -> None:  # noqa: ANN001
+    """After a stop (the stale-read guard on a starved host): torque on again, as an operator would."""
+    for _ in range(20):
+        try:
+            hand.enable_torque()
+            return
+        except Exception as e:  # noqa: BLE001
+            print(f"re-engage failed: {e}", flush=True)
+            time.sleep(0.2)
+    raise RuntimeError("the hand could not be re-engaged 20 times in a row")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--duration-s", type=float, default=600.0)
@@ -92,7 +104,7 @@ def main() -> None:
             except Exception as e:  # noqa: BLE001 - a stop here is what the benchmark counts
                 stale_stops += 1
                 print(f"stopped: {e}", flush=True)
-                hand.enable_torque()
+                _re_engage(hand)
             st = hand.chain.last  # type: ignore[union-attr]
             f = st.fresh
             hottest = max(hottest, max(m.temperature for m in emu.motors))
@@ -123,7 +135,7 @@ def main() -> None:
         print(f"{key:<26} {stats.get(key, 0):.0f}")
     print(f"hottest emulated motor     {hottest:.1f} °C")
     print(f"thermal trips              {trips}")
-    print(f"stale-motor stops          {stale_stops}")
+    print(f"stale-motor stops          {stale_stops}  (the 0.25 s stale-read guard; a starved host trips it too)")
     print(f"implausible values out     {implausible_out}")
 
 

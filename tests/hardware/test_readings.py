@@ -44,10 +44,9 @@ def test_impossible_values_are_read_errors_and_one_hot_reading_is_no_trip(calibr
     state = hand.read_state()
     assert not state.fresh[k] and state.temperature_c[k] == good.temperature_c[k]
     assert chain.implausible >= 1 and hand.thermal.trips == 0 and hand.torque_enabled
-    emu.set_temperature(9, 66)
-    for _ in range(3):  # a jump of 41 °C: real once it is read again and again
-        hand.read_state()
-    assert hand.read_state().temperature_c[k] == 66
+    for celsius in (33, 41, 49, 57, 65):  # heating at a pace physics allows: every reading counts
+        emu.set_temperature(9, celsius)
+        assert hand.read_state().temperature_c[k] == celsius
     emu.set_temperature(9, 71)  # over the 70 °C limit: one reading is not enough to act on
     s1 = hand.read_state()
     assert hand.thermal.trips == 0 and s1.fresh[k] and s1.temperature_c[k] == 71
