@@ -71,6 +71,7 @@ def main() -> None:
     ap.add_argument("--corrupt", type=float, default=0.02)
     ap.add_argument("--late-every", type=int, default=500, help="one reply 0.1 s late every N ticks (0 = never)")
     ap.add_argument("--seed", type=int, default=5)
+    ap.add_argument("--skip-orca-core", action="store_true", help="no orca_core calibration first (a starved host)")
     args = ap.parse_args()
 
     from orca.hardware.emulator import Emulator
@@ -79,7 +80,7 @@ def main() -> None:
     print(machine("emulator in-process, Dynamixel at 1 Mbaud"))
     folder = Path(tempfile.mkdtemp(prefix="orca-noisy-"))
     with Emulator.for_hand("dynamixel", seed=args.seed, time_scale=8.0) as emu:
-        print(_orca_core_calibration(emu, folder))
+        print("orca_core skipped" if args.skip_orca_core else _orca_core_calibration(emu, folder))
         hand = OrcaHand(hand="dynamixel", port=emu.port, calibration_path=folder / "orca" / "calibration.yaml")
         hand.connect()
         hand.calibrate()

@@ -35,7 +35,7 @@ def register(app: typer.Typer) -> None:
 
         hot: dict[int, float] = {}
         for spec in overheat:
-            motor, at, celsius = spec.partition("@")
+            motor, _, celsius = spec.partition("@")
             try:
                 hot[int(motor)] = float(celsius)
             except ValueError:
