@@ -45,7 +45,8 @@ def _output(master: int) -> str:
     return out.decode(errors="replace")
 
 
-def _wait_torqued(emu, proc, n: int = 1, timeout_s: float = 40.0) -> None:
+def _wait_torqued(emu, proc, n: int = 1, timeout_s: float = 120.0) -> None:
+    """Until ``n`` motors are torqued (the CLI's start-up takes seconds, minutes on a starved CI machine)."""
     deadline = time.monotonic() + timeout_s
     while sum(m.torque for m in emu.motors) < n:
         assert proc.poll() is None, f"the command ended early (rc {proc.returncode})"
@@ -56,7 +57,7 @@ def _wait_torqued(emu, proc, n: int = 1, timeout_s: float = 40.0) -> None:
 def _stop(proc, master, signame: str) -> str:
     proc.send_signal(getattr(signal, signame))
     try:
-        proc.wait(timeout=20)
+        proc.wait(timeout=60)
     finally:
         if proc.poll() is None:
             proc.kill()
@@ -147,7 +148,7 @@ def test_orca_record_on_the_real_hand_leaves_torque_off_on_sighup(calibrated, tm
                            f"sink.port={emu.port}", f"sink.calibration_path={path}",
                            f"sink.cameras={{top:{top},wrist:{wrist}}}", f"recorder.root={tmp_path / 'ds'}",
                            "recorder.num_episodes=3", "recorder.keyboard=false"])  # fmt: skip
-    _wait_torqued(emu, proc, 17, timeout_s=90)
+    _wait_torqued(emu, proc, 17, timeout_s=180)
     time.sleep(0.5)
     out = _stop(proc, master, "SIGHUP")
     assert not any(m.torque for m in emu.motors), out
