@@ -8,6 +8,7 @@ thermal_limit_c: 70     # hold with torque off at this temperature...
 thermal_hysteresis_c: 10  # ...until every motor is this much cooler
 stale_after_s: 0.25
 bus_retries: 2
+bus_watchdog_s: 0.1      # Dynamixel: motors stop by themselves this long after the host goes silent (kill -9); 0 = off
 fast_read: true
 max_current_ma: null    # null = the hand model's max_current_ma
 move_to_neutral: false

@@ -44,6 +44,9 @@ from orca.hardware.safety import (
 
 log = logging.getLogger("orca.hardware")
 
+#: the bus watchdog of every command that streams to the hand (see HardwareOptions.bus_watchdog_s)
+STREAMING_WATCHDOG_S = 0.1
+
 #: how far outside its calibrated limits a relaxed motor may rest at connect (rad): tendon stretch and encoder noise
 FIT_TOLERANCE_RAD = 0.2
 
@@ -73,8 +76,10 @@ class HardwareOptions:
     #: while holding for heat, block in the command path until cool (True) or drop the commands (False)
     thermal_block: bool = False
     #: Dynamixel: with torque on, each motor stops by itself this long after the host's last packet (its Bus
-    #: Watchdog, 20 ms steps), the protection that still works after kill -9 or a pulled cable; 0 = off
-    bus_watchdog_s: float = 0.1
+    #: Watchdog, 20 ms steps), the protection that still works after kill -9 or a pulled cable.  Off (0) for
+    #: scripts, which may send a goal and sleep while the hand gets there; the streaming commands (`orca run
+    #: sink=real`, record, calibrate, tension, stress) use STREAMING_WATCHDOG_S
+    bus_watchdog_s: float = 0.0
 
 
 _OPEN_HANDS: weakref.WeakSet[OrcaHand] = weakref.WeakSet()

@@ -109,10 +109,10 @@ def test_tension_and_stress_leave_torque_off_on_sigterm(calibrated, command, tmp
 def test_kill_9_the_bus_watchdog_stops_every_motor(calibrated):
     """No handler runs on SIGKILL: the motors stop by themselves once the host has been silent for the watchdog
     time (0.1 s by default), holding where they are instead of driving on to the last goal."""
-    from orca.hardware.hand import HardwareOptions
+    from orca.sinks.real import RealSinkConfig
 
     emu, path = calibrated("dynamixel")
-    limit = HardwareOptions().bus_watchdog_s
+    limit = RealSinkConfig().bus_watchdog_s
     proc, master = _spawn(["run", "source=poses", "retargeter=none", "sink=real", f"sink.port={emu.port}",
                            f"sink.calibration_path={path}", "pipeline.duration_s=60", "pipeline.status=false"])  # fmt: skip
     _wait_torqued(emu, proc, 17)
@@ -156,10 +156,11 @@ def test_orca_record_on_the_real_hand_leaves_torque_off_on_sighup(calibrated, tm
 
 def test_after_a_quiet_pause_the_watchdog_is_rearmed_and_goals_get_through(calibrated):
     """An operator prompt longer than the watchdog stops the motors (as it should); the next command re-arms it."""
-    from orca.hardware.hand import OrcaHand
+    from orca.hardware.hand import STREAMING_WATCHDOG_S, HardwareOptions, OrcaHand
 
     emu, path = calibrated("dynamixel")
-    hand = OrcaHand(hand="dynamixel", port=emu.port, calibration_path=path)
+    hand = OrcaHand(hand="dynamixel", port=emu.port, calibration_path=path,
+                    options=HardwareOptions(bus_watchdog_s=STREAMING_WATCHDOG_S))  # fmt: skip
     hand.connect()
     hand.enable_torque()
     assert all(m.get("Bus_Watchdog") == 5 for m in emu.motors)  # 0.1 s in 20 ms steps
@@ -174,4 +175,16 @@ def test_after_a_quiet_pause_the_watchdog_is_rearmed_and_goals_get_through(calib
     time.sleep(0.05)
     assert not any(m.watchdog_tripped for m in emu.motors)
     assert emu.motor(3).get("Goal_Position") != before  # the goal was accepted
+    hand.disconnect()
+
+
+def test_scripts_get_no_watchdog_a_goal_then_a_sleep_still_arrives(calibrated):
+    """The plain Python API leaves the watchdog off: `set_joint_positions(q); time.sleep(1)` must get there."""
+    from orca.hardware.hand import OrcaHand
+
+    emu, path = calibrated("dynamixel")
+    hand = OrcaHand(hand="dynamixel", port=emu.port, calibration_path=path)
+    hand.connect()
+    hand.enable_torque()
+    assert all(m.get("Bus_Watchdog") == 0 for m in emu.motors)
     hand.disconnect()
