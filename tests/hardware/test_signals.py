@@ -45,11 +45,13 @@ def _output(master: int) -> str:
     return out.decode(errors="replace")
 
 
-def _wait_torqued(emu, proc, n: int = 1, timeout_s: float = 120.0) -> None:
+def _wait_torqued(emu, proc, n: int = 1, timeout_s: float = 120.0, master: int | None = None) -> None:
     """Until ``n`` motors are torqued (the CLI's start-up takes seconds, minutes on a starved CI machine)."""
     deadline = time.monotonic() + timeout_s
     while sum(m.torque for m in emu.motors) < n:
-        assert proc.poll() is None, f"the command ended early (rc {proc.returncode})"
+        if proc.poll() is not None:
+            raise AssertionError(f"the command ended early (rc {proc.returncode}): "
+                                 f"{_output(master) if master is not None else ''}")
         assert time.monotonic() < deadline, "the command never torqued the motors"
         time.sleep(0.02)
 
@@ -143,12 +145,12 @@ def test_orca_record_on_the_real_hand_leaves_torque_off_on_sighup(calibrated, tm
     emu, path = calibrated("dynamixel")
     top = _video(tmp_path / "top.mp4", (0, 0, 255))
     wrist = _video(tmp_path / "wrist.mp4", (255, 0, 0))
-    proc, master = _spawn(["record", "task=cube", "source=poses", "task.camera_width=32", "task.camera_height=32",
+    proc, master = _spawn(["record", "task=cube", "source=poses", "source.rate_hz=30", "task.camera_width=32", "task.camera_height=32",
                            "recorder.episode_time_s=30", "recorder.end_on_success=false", "sink=real",
                            f"sink.port={emu.port}", f"sink.calibration_path={path}",
                            f"sink.cameras={{top:{top},wrist:{wrist}}}", f"recorder.root={tmp_path / 'ds'}",
                            "recorder.num_episodes=3", "recorder.keyboard=false"])  # fmt: skip
-    _wait_torqued(emu, proc, 17, timeout_s=180)
+    _wait_torqued(emu, proc, 17, timeout_s=180, master=master)
     time.sleep(0.5)
     out = _stop(proc, master, "SIGHUP")
     assert not any(m.torque for m in emu.motors), out
