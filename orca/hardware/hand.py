@@ -35,6 +35,7 @@ from orca.hardware.link import PortLostError
 from orca.hardware.mapping import JointMotorMap
 from orca.hardware.motors import MotorChain, MotorsMissingError, MotorState
 from orca.hardware.safety import (
+    MotorFaultError,
     MotorsNotRespondingError,
     OverloadPolicy,
     StaleReadGuard,
@@ -42,6 +43,12 @@ from orca.hardware.safety import (
 )
 
 log = logging.getLogger("orca.hardware")
+
+#: the bus watchdog of every command that streams to the hand (see HardwareOptions.bus_watchdog_s)
+STREAMING_WATCHDOG_S = 0.1
+
+#: how far outside its calibrated limits a relaxed motor may rest at connect (rad): tendon stretch and encoder noise
+FIT_TOLERANCE_RAD = 0.2
 
 
 class NotCalibratedError(OrcaError):
@@ -68,6 +75,11 @@ class HardwareOptions:
     overload_give_up_after: int = 5
     #: while holding for heat, block in the command path until cool (True) or drop the commands (False)
     thermal_block: bool = False
+    #: Dynamixel: with torque on, each motor stops by itself this long after the host's last packet (its Bus
+    #: Watchdog, 20 ms steps), the protection that still works after kill -9 or a pulled cable.  Off (0) for
+    #: scripts, which may send a goal and sleep while the hand gets there; the streaming commands (`orca run
+    #: sink=real`, record, calibrate, tension, stress) use STREAMING_WATCHDOG_S
+    bus_watchdog_s: float = 0.0
 
 
 _OPEN_HANDS: weakref.WeakSet[OrcaHand] = weakref.WeakSet()
@@ -129,6 +141,8 @@ class OrcaHand(BaseHand):
         self._last_state_t = 0.0
         self._lost = False
         self._bus_stats: dict[str, int] = {}
+        #: why the calibration file does not fit the motors found at connect (None: it fits, or there is none)
+        self.calibration_mismatch: str | None = None
 
     # --- events --------------------------------------------------------------------------------------------
     def _event(self, msg: str) -> None:
@@ -185,7 +199,8 @@ class OrcaHand(BaseHand):
         )  # fmt: skip
         bus.open()
         try:
-            chain = MotorChain(bus, self.motor_ids, self.motor_models, fast_read=self.options.fast_read)
+            chain = MotorChain(bus, self.motor_ids, self.motor_models, fast_read=self.options.fast_read,
+                               watchdog_s=self.options.bus_watchdog_s)  # fmt: skip
             problems = chain.check()
             if problems:
                 raise MotorsMissingError(
@@ -196,7 +211,7 @@ class OrcaHand(BaseHand):
             self._load_calibration()
             if self.options.indirect_read:
                 chain.probe_indirect()  # read-only; the mapping is written at the first torque-on if missing
-            chain.read_state()
+            self._check_fit(chain.read_state())
         except BaseException:
             bus.close()
             self.bus = self.chain = None
@@ -263,10 +278,40 @@ class OrcaHand(BaseHand):
                     f"reset; run `orca calibrate --joints {joint}`"
                 )
 
+    def _check_fit(self, state: MotorState) -> None:
+        """The calibration belongs to this hand only if every motor sits inside its calibrated range now (torque
+        is off at connect: a relaxed finger rests between its stops).  A file from another hand (same model, other
+        motors) fails this for most motors: the hand then counts as uncalibrated, with the reason, so `orca run`
+        refuses and `orca calibrate` can still measure it."""
+        self.calibration_mismatch = None
+        data = self.calibration
+        if data is None:
+            return
+        off = []
+        for k, (j, mid) in enumerate(zip(JOINT_NAMES, self.motor_ids, strict=True)):
+            lim = data.motors.get(mid)
+            p = float(state.position[k])
+            if lim is None or not lim.complete or not state.fresh[k]:
+                continue
+            if not lim.lower - FIT_TOLERANCE_RAD <= p <= lim.upper + FIT_TOLERANCE_RAD:  # type: ignore[operator]
+                off.append(f"{mid} ({j})")
+        if not off:
+            return
+        whose = ("it was made on another hand" if len(off) > len(self.motor_ids) // 2
+                 else "their tendons or motors changed since")  # fmt: skip
+        self.calibration_mismatch = (
+            f"calibration file {self.calibration_path} does not fit this hand: motors {', '.join(off)} rest outside "
+            f"their calibrated range ({whose}); run `orca calibrate --force` (or pass the calibration file of this "
+            "hand)"
+        )
+        self._event(self.calibration_mismatch)
+        self.map = None
+
     def set_calibration(self, data: CalibrationData | None) -> None:
         """Adopt ``data`` (anchors the motor frames to the calibrated limits)."""
         self.calibration = data
         self.map = None
+        self.calibration_mismatch = None
         if data is None:
             return
         chain = self.chain
@@ -288,6 +333,8 @@ class OrcaHand(BaseHand):
         return self.map is not None
 
     def _require_map(self) -> JointMotorMap:
+        if self.map is None and getattr(self, "calibration_mismatch", None):
+            raise CalibrationFileError(self.calibration_mismatch)
         if self.map is None:
             raise NotCalibratedError(
                 f"the hand has no complete calibration ({self.calibration_path}): run `orca calibrate "
@@ -311,7 +358,7 @@ class OrcaHand(BaseHand):
             self._on_motors_lost(self.stale.stale(self.motor_ids, state.age_s))
         if state.error.any() and self.options.auto_recover:
             self._recover([i for i, e in zip(self.motor_ids, state.error, strict=True) if e])
-        event = self.thermal.update(self.motor_ids, state.temperature_c)
+        event = self.thermal.update(self.motor_ids, state.temperature_c, state.fresh)
         if event == "trip":
             self._thermal_trip(state)
         elif event == "clear":
@@ -439,10 +486,37 @@ class OrcaHand(BaseHand):
         state = self.read_state(goals)
         return OrcaJointPositions.from_array(jm.to_joint(state.position), model=self.model, rom="clamp")
 
+    def _clear_old_overheat(self) -> None:
+        """An overheat error latched by an earlier run (Dynamixel keeps it until a reboot, so every later torque-on
+        would be refused until a power cycle): reboot the motors that have cooled below the resume threshold and
+        say so; refuse, naming motor and temperature, while one is still hot."""
+        if self.model.family != "dynamixel":
+            return  # Feetech clears its overheat flag by itself once cool
+        chain = self._require_chain()
+        latched = [i for i, bits in chain.read_hardware_errors(list(self.motor_ids)).items() if bits & ct.DXL_HW_OVERHEAT]
+        if not latched:
+            return
+        state = chain.read_state()
+        for i in latched:
+            k = chain.index[i]
+            temp = float(state.temperature_c[k])
+            joint = JOINT_NAMES[k]
+            if not temp <= self.thermal.resume_below_c:  # NaN (no reading) counts as hot
+                raise MotorFaultError(
+                    f"motor {i} ({joint}) overheated earlier and is still at {temp:.0f} °C: torque stays off until it "
+                    f"is below {self.thermal.resume_below_c:.0f} °C (give the hand rest, then start again)"
+                )
+            if not chain.reboot(i):
+                raise MotorsNotRespondingError(f"motor {i} ({joint}) did not come back after a reboot: check its cable")
+            self._event(f"motor {i} ({joint}) had latched an overheat error from an earlier run; it has cooled to "
+                        f"{temp:.0f} °C, so it was rebooted and is engaged again")  # fmt: skip
+        chain.read_state()
+
     def _engage(self) -> None:
         """Mode and effort cap (torque off), goal = where each motor is, torque on: no jump."""
         chain = self._require_chain()
         chain.set_torque(False)
+        self._clear_old_overheat()
         chain.set_mode(self._mode)
         if self.options.indirect_read:
             chain.ensure_indirect()
@@ -566,6 +640,9 @@ class OrcaHand(BaseHand):
         out["thermal_trips"] = float(self.thermal.trips)
         out["fault_recoveries"] = float(self.overload.total)
         out["commands_held"] = float(self.commands_held)
+        if self.chain is not None:
+            self._implausible = self.chain.implausible
+        out["implausible_reads"] = float(getattr(self, "_implausible", 0))
         return out
 
 

@@ -34,6 +34,11 @@ _PRESENT_NAMES = ("Present_PWM", "Present_Current", "Present_Load", "Present_Vel
                   "Present_Speed", "Present_Temperature", "Moving")
 
 
+#: Bus_Watchdog reads this (-1) after it stopped the motor; writing 0 clears it
+WATCHDOG_ERROR = 0xFF
+WATCHDOG_UNIT_S = 0.020
+
+
 def _sm(v: int, bit: int) -> int:
     """int -> sign-magnitude."""
     return (-v) | (1 << bit) if v < 0 else v
@@ -122,6 +127,10 @@ class EmulatedMotor:
         self.saturated_s = 0.0
         self.pending: tuple[int, bytes] | None = None  # REG_WRITE
         self.peak_current_ma = 0.0
+        #: wall-clock time of the last instruction packet this motor received (the bus watchdog counts from it)
+        self.last_contact = 0.0
+        #: when the bus watchdog last stopped this motor (None: never)
+        self.watchdog_tripped_at: float | None = None
         self._dirty = True
         self._rebase()
         self._hold_goal()
@@ -219,6 +228,24 @@ class EmulatedMotor:
 
     def _hold_goal(self) -> None:
         self._set("Goal_Position", self.present_raw())
+
+    # --- the bus watchdog (Dynamixel X, Bus_Watchdog 98 in 20 ms units) ---------------------------------
+    @property
+    def watchdog_tripped(self) -> bool:
+        return self.family == "dynamixel" and self.get("Bus_Watchdog") == WATCHDOG_ERROR
+
+    def check_watchdog(self, now: float) -> bool:
+        """Stop (goal = where the motor is, goal writes refused) when torque is on, the watchdog is armed and no
+        packet came for longer than it allows: what the firmware does when the host goes silent."""
+        if self.family != "dynamixel" or not self.powered or not self.torque:
+            return False
+        units = self.get("Bus_Watchdog")
+        if not 0 < units <= 127 or now - self.last_contact <= units * WATCHDOG_UNIT_S:
+            return False
+        self._hold_goal()
+        self._set("Bus_Watchdog", WATCHDOG_ERROR)
+        self.watchdog_tripped_at = now
+        return True
 
     def target_theta(self) -> float:
         goal = self._getr("goal")
@@ -397,6 +424,21 @@ class EmulatedMotor:
         self.saved_eeprom = bytes(self.mem)
         self.power_cycle()
 
+    def offset_calibrate(self, target: int) -> None:
+        """Feetech OFSCAL (0x0B): set Homing_Offset so the present position reads ``target`` here; saved to
+        EEPROM whatever the Lock says (as the firmware does: the new frame survives power-off)."""
+        n = self.model.steps_per_rev
+        offset = ((self._ticks() - int(target) + n // 2) % n) - n // 2
+        offset = max(-2047, min(2047, offset))
+        self._set("Homing_Offset", offset)
+        reg = self.model.by_name["Homing_Offset"]
+        saved = bytearray(self.saved_eeprom)
+        saved[reg.address : reg.address + reg.size] = self.mem[reg.address : reg.address + reg.size]
+        self.saved_eeprom = bytes(saved)
+        self._dirty = True
+        if not self.torque:
+            self._hold_goal()
+
     def factory_reset(self, option: int) -> None:
         keep_id, keep_baud = self.id, self.get("Baud_Rate")
         self._load_mem(self.model.defaults())
@@ -423,6 +465,8 @@ class EmulatedMotor:
                 return 5  # partial register
             if not reg.writable:
                 return 7  # access
+            if reg.name.startswith("Goal_") and self.family == "dynamixel" and self.watchdog_tripped:
+                return 7  # the bus watchdog stopped the motor: goals are refused until Bus_Watchdog is cleared
             if reg.eeprom and self.family == "dynamixel" and self.torque:
                 return 7  # EEPROM locked while torque is on
             value = reg.decode(data[reg.address - address : reg.address - address + reg.size])

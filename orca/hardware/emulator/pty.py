@@ -63,6 +63,8 @@ class EmulatorStats:
     bytes_rx: int = 0
     bytes_tx: int = 0
     baud_mismatch: int = 0
+    #: motors the bus watchdog stopped because the host went silent
+    watchdog_trips: int = 0
     by_instruction: dict[int, int] = field(default_factory=dict)
     #: instruction -> [request bytes, reply bytes] on the wire (what a loop costs, for benchmarks)
     bytes_by_instruction: dict[int, list[int]] = field(default_factory=dict)
@@ -162,6 +164,8 @@ class Emulator:
         self._last_physics = time.perf_counter()
         self._drop: list[tuple[int, set[int] | None]] = []  # (count, ids)
         self._corrupt: list[tuple[int, set[int] | None]] = []
+        self._late: list[tuple[int, set[int] | None]] = []
+        self._late_s = 0.0
         self.drop_rate = 0.0
         self.corrupt_rate = 0.0
         self.host_baud: int | None = None
@@ -322,6 +326,13 @@ class Emulator:
         with self._lock:
             self._drop.append((count, set(ids) if ids is not None else None))
 
+    def delay_replies(self, seconds: float, count: int = 1, ids: Iterable[int] | None = None) -> None:
+        """Send the next ``count`` replies ``seconds`` late (after the host gave up on them: it then reads them as
+        the answer to its next request unless it checks what they are)."""
+        with self._lock:
+            self._late_s = float(seconds)
+            self._late.append((count, set(ids) if ids is not None else None))
+
     def inject_overload(self, motor_id: int) -> None:
         bit = ct.DXL_HW_OVERLOAD if self.family == "dynamixel" else ct.FT_ERR_OVERLOAD
         with self._lock:
@@ -377,6 +388,7 @@ class Emulator:
             with self._lock:
                 if time.perf_counter() - self._last_physics > 0.01:
                     self._advance_physics()
+                self._check_watchdogs(time.perf_counter())
 
     def _process(self, buf: bytearray, t_arrival: float) -> bytearray:
         parse = self.logic.parse
@@ -406,6 +418,7 @@ class Emulator:
         self._wire_free = rx_end
         with self._lock:
             self._advance_physics()
+            self._contact(pkt.id, t_arrival)
             outcome: Outcome = self.logic.handle(pkt)
             scheduled = []
             t = rx_end
@@ -418,6 +431,8 @@ class Emulator:
                     k = self._rng.randrange(2, len(data))
                     data = data[:k] + bytes((data[k] ^ (1 << self._rng.randrange(8)),)) + data[k + 1 :]
                     self.stats.replies_corrupted += 1
+                if self._late and self._take(self._late, reply.motor_ids, 0.0):
+                    t += self._late_s
                 t = t + reply.delay_s + reply.inner_delay_s + len(data) * bit
                 scheduled.append((t, data))
         counts = self.stats.bytes_by_instruction.setdefault(pkt.inst, [0, 0])
@@ -437,6 +452,18 @@ class Emulator:
             with self._lock:
                 for action in outcome.after:
                     action()
+
+    def _contact(self, motor_id: int, t: float) -> None:
+        """A packet for ``motor_id`` (or a broadcast) arrived: it feeds that motor's bus watchdog."""
+        broadcast = 0xFE
+        for m in self.motors:
+            if motor_id == broadcast or m.id == motor_id:
+                m.last_contact = t
+
+    def _check_watchdogs(self, now: float) -> None:
+        for m in self.motors:
+            if m.check_watchdog(now):
+                self.stats.watchdog_trips += 1
 
     def _take(self, queue: list[tuple[int, set[int] | None]], ids: tuple[int, ...], rate: float) -> bool:
         for i, (count, want) in enumerate(queue):
