@@ -14,14 +14,14 @@
       <inertia ixx="0.57643963" ixy="0" ixz="0" iyy="0.57643963" iyz="0" izz="0.025002" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0.339" rpy="0 -0 0" />
+      <origin xyz="0 0 0.339" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.06" length="0.678" />
       </geometry>
       <material name="arm_dark" />
     </visual>
     <collision>
-      <origin xyz="0 0 0.339" rpy="0 -0 0" />
+      <origin xyz="0 0 0.339" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.06" length="0.678" />
       </geometry>
@@ -33,19 +33,19 @@
   </joint>
   <link name="left_arm/base">
     <inertial>
-      <origin xyz="0 0 0.03125" rpy="3.141592654 -0 0" />
+      <origin xyz="0 0 0.03125" rpy="3.141592654 0 0" />
       <mass value="1.1432285" />
       <inertia ixx="0.002076109275" ixy="0" ixz="0" iyy="0.002076109275" iyz="0" izz="0.001044129254" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0.03125" rpy="0 -0 0" />
+      <origin xyz="0 0 0.03125" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.045" length="0.0625" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0.03125" rpy="0 -0 0" />
+      <origin xyz="0 0 0.03125" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.045" length="0.0625" />
       </geometry>
@@ -77,14 +77,14 @@
       <inertia ixx="0.002116919981" ixy="0" ixz="0" iyy="0.002115836361" iyz="0" izz="0.00113965274" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.04725" length="0.081" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.04725" length="0.081" />
       </geometry>
@@ -118,7 +118,7 @@
     </visual>
   </link>
   <joint name="left_arm/joint1" type="revolute">
-    <origin xyz="0 0 0.0625" rpy="0 -0 0" />
+    <origin xyz="0 0 0.0625" rpy="0 0 0" />
     <parent link="left_arm/base" />
     <child link="left_arm/link1" />
     <axis xyz="0 0 1" />
@@ -131,14 +131,14 @@
       <inertia ixx="0.0004842243333" ixy="0" ixz="0" iyy="0.0004834240754" iyz="0" izz="0.0002184734595" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="-0 -1.570796327 0" />
+      <origin xyz="0 0 0" rpy="0 -1.570796327 0" />
       <geometry>
         <cylinder radius="0.042" length="0.072" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="-0 -1.570796327 0" />
+      <origin xyz="0 0 0" rpy="0 -1.570796327 0" />
       <geometry>
         <cylinder radius="0.042" length="0.072" />
       </geometry>
@@ -185,27 +185,27 @@
       <inertia ixx="0.004809212425" ixy="0" ixz="0" iyy="0.00480910566" iyz="0" izz="0.0008514795314" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.042" length="0.072" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.042" length="0.072" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 0.01575 0.076875" rpy="-0.2020815612 -0 0" />
+      <origin xyz="0 0.01575 0.076875" rpy="-0.2020815612 0 0" />
       <geometry>
         <cylinder radius="0.04" length="0.1569436603" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0.01575 0.076875" rpy="-0.2020815612 -0 0" />
+      <origin xyz="0 0.01575 0.076875" rpy="-0.2020815612 0 0" />
       <geometry>
         <cylinder radius="0.04" length="0.1569436603" />
       </geometry>
@@ -226,7 +226,7 @@
     </visual>
   </link>
   <joint name="left_arm/joint3" type="revolute">
-    <origin xyz="0.0301 0 0.06625" rpy="0 -0 0" />
+    <origin xyz="0.0301 0 0.06625" rpy="0 0 0" />
     <parent link="left_arm/link2" />
     <child link="left_arm/link3" />
     <axis xyz="0 0 1" />
@@ -239,27 +239,27 @@
       <inertia ixx="0.003253116786" ixy="0" ixz="0" iyy="0.003249777085" iyz="0" izz="0.0009752622201" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="-1.570796327 -0 0" />
+      <origin xyz="0 0 0" rpy="-1.570796327 0 0" />
       <geometry>
         <cylinder radius="0.0399" length="0.0684" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="-1.570796327 -0 0" />
+      <origin xyz="0 0 0" rpy="-1.570796327 0 0" />
       <geometry>
         <cylinder radius="0.0399" length="0.0684" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 -0.01575 0.04775" rpy="0.3186059107 -0 0" />
+      <origin xyz="0 -0.01575 0.04775" rpy="0.3186059107 0 0" />
       <geometry>
         <cylinder radius="0.038" length="0.1005609268" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 -0.01575 0.04775" rpy="0.3186059107 -0 0" />
+      <origin xyz="0 -0.01575 0.04775" rpy="0.3186059107 0 0" />
       <geometry>
         <cylinder radius="0.038" length="0.1005609268" />
       </geometry>
@@ -280,7 +280,7 @@
     </visual>
   </link>
   <joint name="left_arm/joint4" type="revolute">
-    <origin xyz="0 0.0315 0.15375" rpy="0 -0 0" />
+    <origin xyz="0 0.0315 0.15375" rpy="0 0 0" />
     <parent link="left_arm/link3" />
     <child link="left_arm/link4" />
     <axis xyz="0 1 0" />
@@ -293,14 +293,14 @@
       <inertia ixx="0.00167218986" ixy="0" ixz="0" iyy="0.00167209376" iyz="0" izz="0.0003341009488" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.03675" length="0.063" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.03675" length="0.063" />
       </geometry>
@@ -334,7 +334,7 @@
     </visual>
   </link>
   <joint name="left_arm/joint5" type="revolute">
-    <origin xyz="0 -0.0315 0.0955" rpy="0 -0 0" />
+    <origin xyz="0 -0.0315 0.0955" rpy="0 0 0" />
     <parent link="left_arm/link4" />
     <child link="left_arm/link5" />
     <axis xyz="0 0 1" />
@@ -342,32 +342,32 @@
   </joint>
   <link name="left_arm/link6">
     <inertial>
-      <origin xyz="-0.01046229571 0 0" rpy="1.570796327 -0 1.570796327" />
+      <origin xyz="-0.01046229571 0 0" rpy="1.570796327 0 1.570796327" />
       <mass value="0.3540203" />
       <inertia ixx="0.0002799455654" ixy="0" ixz="0" iyy="0.0002799455654" iyz="0" izz="0.0001787046475" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="-0 1.570796327 0" />
+      <origin xyz="0 0 0" rpy="0 1.570796327 0" />
       <geometry>
         <cylinder radius="0.0336" length="0.0576" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="-0 1.570796327 0" />
+      <origin xyz="0 0 0" rpy="0 1.570796327 0" />
       <geometry>
         <cylinder radius="0.0336" length="0.0576" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="-0.01875 0 0" rpy="-0 -1.570796327 0" />
+      <origin xyz="-0.01875 0 0" rpy="0 -1.570796327 0" />
       <geometry>
         <cylinder radius="0.032" length="0.0375" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="-0.01875 0 0" rpy="-0 -1.570796327 0" />
+      <origin xyz="-0.01875 0 0" rpy="0 -1.570796327 0" />
       <geometry>
         <cylinder radius="0.032" length="0.0375" />
       </geometry>
@@ -388,7 +388,7 @@
     </visual>
   </link>
   <joint name="left_arm/joint6" type="revolute">
-    <origin xyz="0.0375 0 0.1205" rpy="0 -0 0" />
+    <origin xyz="0.0375 0 0.1205" rpy="0 0 0" />
     <parent link="left_arm/link5" />
     <child link="left_arm/link6" />
     <axis xyz="1 0 0" />
@@ -401,27 +401,27 @@
       <inertia ixx="0.001150097946" ixy="0" ixz="0" iyy="0.001149125105" iyz="0" izz="0.0002778535081" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.570796327 -0 0" />
+      <origin xyz="0 0 0" rpy="1.570796327 0 0" />
       <geometry>
         <cylinder radius="0.0336" length="0.0576" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796327 -0 0" />
+      <origin xyz="0 0 0" rpy="1.570796327 0 0" />
       <geometry>
         <cylinder radius="0.0336" length="0.0576" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 -0.00225 0.05005" rpy="0.04492479757 -0 0" />
+      <origin xyz="0 -0.00225 0.05005" rpy="0.04492479757 0 0" />
       <geometry>
         <cylinder radius="0.032" length="0.1002010978" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 -0.00225 0.05005" rpy="0.04492479757 -0 0" />
+      <origin xyz="0 -0.00225 0.05005" rpy="0.04492479757 0 0" />
       <geometry>
         <cylinder radius="0.032" length="0.1002010978" />
       </geometry>
@@ -442,7 +442,7 @@
     </visual>
   </link>
   <joint name="left_arm/joint7" type="revolute">
-    <origin xyz="-0.0375 0 0" rpy="0 -0 0" />
+    <origin xyz="-0.0375 0 0" rpy="0 0 0" />
     <parent link="left_arm/link6" />
     <child link="left_arm/link7" />
     <axis xyz="0 -1 0" />
@@ -450,7 +450,7 @@
   </joint>
   <link name="left_arm/flange" />
   <joint name="left_arm/flange_fixed" type="fixed">
-    <origin xyz="0 -0.0045 0.1001" rpy="0 -0 0" />
+    <origin xyz="0 -0.0045 0.1001" rpy="0 0 0" />
     <parent link="left_arm/link7" />
     <child link="left_arm/flange" />
   </joint>
@@ -473,7 +473,7 @@
     <inertial>
       <origin xyz="0.01 -0.05500000000000001 0.0021036585365853656" rpy="0.0 0.0 0.0" />
       <mass value="0.65" />
-      <inertia ixx="0.0022091395604055125" ixy="0.0" ixz="0.0" iyy="0.0006439157799177078" iyz="0.0" izz="0.002321168495934959" />
+      <inertia ixx="0.00220913956041" ixy="0.0" ixz="0.0" iyy="0.000643915779918" iyz="0.0" izz="0.00232116849593" />
     </inertial>
     <visual name="forearm_visual_0_0">
       <geometry>
@@ -500,7 +500,7 @@
     <inertial>
       <origin xyz="0.0 9.185571054235708e-19 0.019353167544935945" rpy="0.0 0.0 0.0" />
       <mass value="0.1857" />
-      <inertia ixx="0.00010842856975748873" ixy="-2.1696074173911464e-21" ixz="7.052966104933725e-38" iyy="6.184995124064891e-05" iyz="5.022398093502156e-22" izz="9.270999204197809e-05" />
+      <inertia ixx="0.000108428569757" ixy="-2.16960741739e-21" ixz="7.05296610493e-38" iyy="6.18499512406e-05" iyz="5.0223980935e-22" izz="9.2709992042e-05" />
     </inertial>
     <visual name="tower_visual_0_0">
       <geometry>
@@ -541,7 +541,7 @@
     <inertial>
       <origin xyz="-0.003698482674834975 -0.002326934293434795 0.03954470605147617" rpy="0.0 0.0 0.0" />
       <mass value="0.1354" />
-      <inertia ixx="6.046271688482538e-05" ixy="2.657459894758813e-07" ixz="3.688961131045382e-07" iyy="0.00013021633413317905" iyz="-1.5655967701361284e-08" izz="8.292785408224185e-05" />
+      <inertia ixx="6.04627168848e-05" ixy="2.65745989476e-07" ixz="3.68896113105e-07" iyy="0.000130216334133" iyz="-1.56559677014e-08" izz="8.29278540822e-05" />
     </inertial>
     <visual name="carpals_visual_0_0">
       <geometry>
@@ -596,7 +596,7 @@
     <inertial>
       <origin xyz="0.00221155988283345 0.0 -0.0015252454721729441" rpy="0.0 0.0 0.0" />
       <mass value="0.008" />
-      <inertia ixx="2.0989616172241764e-07" ixy="0.0" ixz="4.120599004376935e-08" iyy="3.1064790505722863e-07" iyz="0.0" izz="3.2723878900501185e-07" />
+      <inertia ixx="2.09896161722e-07" ixy="0.0" ixz="4.12059900438e-08" iyy="3.10647905057e-07" iyz="0.0" izz="3.27238789005e-07" />
     </inertial>
     <visual name="thumb_tp_visual_0_0">
       <geometry>
@@ -631,7 +631,7 @@
     <inertial>
       <origin xyz="0.014000000000000002 0.0 0.0" rpy="0.0 0.0 0.0" />
       <mass value="0.007" />
-      <inertia ixx="2.168511958762886e-07" ixy="0.0" ixz="0.0" iyy="1.0116404570446735e-06" iyz="0.0" izz="1.0116404570446735e-06" />
+      <inertia ixx="2.16851195876e-07" ixy="0.0" ixz="0.0" iyy="1.01164045704e-06" iyz="0.0" izz="1.01164045704e-06" />
     </inertial>
     <visual name="thumb_ap_visual_0_0">
       <geometry>
@@ -677,7 +677,7 @@
     <inertial>
       <origin xyz="-0.00043966971828799794 0.0 0.017930569014784067" rpy="0.0 0.0 0.0" />
       <mass value="0.0105" />
-      <inertia ixx="2.027733022618328e-06" ixy="0.0" ixz="3.337984282994388e-08" iyy="2.0135724932695756e-06" iyz="0.0" izz="3.9077604767609965e-07" />
+      <inertia ixx="2.02773302262e-06" ixy="0.0" ixz="3.33798428299e-08" iyy="2.01357249327e-06" iyz="0.0" izz="3.90776047676e-07" />
     </inertial>
     <visual name="thumb_pp_visual_0_0">
       <geometry>
@@ -730,7 +730,7 @@
     <inertial>
       <origin xyz="0.000542427605690647 0.0 0.012346286953889616" rpy="0.0 0.0 0.0" />
       <mass value="0.0082" />
-      <inertia ixx="9.490012222699902e-07" ixy="0.0" ixz="-3.8713300671404835e-08" iyy="9.621562273525063e-07" iyz="0.0" izz="3.0003337933334865e-07" />
+      <inertia ixx="9.4900122227e-07" ixy="0.0" ixz="-3.87133006714e-08" iyy="9.62156227353e-07" iyz="0.0" izz="3.00033379333e-07" />
     </inertial>
     <visual name="thumb_dp_visual_0_0">
       <geometry>
@@ -783,7 +783,7 @@
     <inertial>
       <origin xyz="0.012160052773826395 0.0 -0.0006333360819701248" rpy="0.0 0.0 0.0" />
       <mass value="0.0046" />
-      <inertia ixx="1.37297430478198e-07" ixy="0.0" ixz="1.52272797307178e-08" iyy="4.1190687975860847e-07" iyz="0.0" izz="4.2886811382200486e-07" />
+      <inertia ixx="1.37297430478e-07" ixy="0.0" ixz="1.52272797307e-08" iyy="4.11906879759e-07" iyz="0.0" izz="4.28868113822e-07" />
     </inertial>
     <visual name="index_ap_visual_0_0">
       <geometry>
@@ -818,7 +818,7 @@
     <inertial>
       <origin xyz="-0.0008321488703598508 0.0 0.02052633880220965" rpy="0.0 0.0 0.0" />
       <mass value="0.0114" />
-      <inertia ixx="2.7725896120703884e-06" ixy="0.0" ixz="9.3217840148087e-08" iyy="2.758883271876006e-06" iyz="0.0" izz="4.769953233785342e-07" />
+      <inertia ixx="2.77258961207e-06" ixy="0.0" ixz="9.32178401481e-08" iyy="2.75888327188e-06" iyz="0.0" izz="4.76995323379e-07" />
     </inertial>
     <visual name="index_pp_visual_0_0">
       <geometry>
@@ -871,7 +871,7 @@
     <inertial>
       <origin xyz="0.0004286649544241326 0.0 0.01891166339326182" rpy="0.0 0.0 0.0" />
       <mass value="0.0468" />
-      <inertia ixx="9.95699547672257e-06" ixy="0.0" ixz="-2.8915343868654847e-07" iyy="1.0018611125757755e-05" iyz="0.0" izz="1.9462090206623194e-06" />
+      <inertia ixx="9.95699547672e-06" ixy="0.0" ixz="-2.89153438687e-07" iyy="1.00186111258e-05" iyz="0.0" izz="1.94620902066e-06" />
     </inertial>
     <visual name="index_dp_visual_0_0">
       <geometry>
@@ -924,7 +924,7 @@
     <inertial>
       <origin xyz="0.012558233920605618 0.0 -0.0006310670311862119" rpy="0.0 0.0 0.0" />
       <mass value="0.0049" />
-      <inertia ixx="1.4629797237756672e-07" ixy="0.0" ixz="1.6627201444741986e-08" iyy="4.5858890818052145e-07" iyz="0.0" izz="4.763437433668899e-07" />
+      <inertia ixx="1.46297972378e-07" ixy="0.0" ixz="1.66272014447e-08" iyy="4.58588908181e-07" iyz="0.0" izz="4.76343743367e-07" />
     </inertial>
     <visual name="middle_ap_visual_0_0">
       <geometry>
@@ -959,7 +959,7 @@
     <inertial>
       <origin xyz="-0.001103909834090481 0.0 0.02207819668180962" rpy="0.0 0.0 0.0" />
       <mass value="0.0127" />
-      <inertia ixx="3.4437004419621925e-06" ixy="0.0" ixz="1.4570823117306608e-07" iyy="3.432506286169915e-06" iyz="0.0" izz="5.36821230059524e-07" />
+      <inertia ixx="3.44370044196e-06" ixy="0.0" ixz="1.45708231173e-07" iyy="3.43250628617e-06" iyz="0.0" izz="5.3682123006e-07" />
     </inertial>
     <visual name="middle_pp_visual_0_0">
       <geometry>
@@ -1012,7 +1012,7 @@
     <inertial>
       <origin xyz="0.00041306352210413935 0.0 0.019956466249332748" rpy="0.0 0.0 0.0" />
       <mass value="0.0467" />
-      <inertia ixx="1.0749662493913977e-05" ixy="0.0" ixz="-2.9646003778527876e-07" iyy="1.0809209703799111e-05" iyz="0.0" izz="1.9483670951231607e-06" />
+      <inertia ixx="1.07496624939e-05" ixy="0.0" ixz="-2.96460037785e-07" iyy="1.08092097038e-05" iyz="0.0" izz="1.94836709512e-06" />
     </inertial>
     <visual name="middle_dp_visual_0_0">
       <geometry>
@@ -1065,7 +1065,7 @@
     <inertial>
       <origin xyz="0.012558233920605618 0.0 -0.0006310670311862119" rpy="0.0 0.0 0.0" />
       <mass value="0.0049" />
-      <inertia ixx="1.4629797237756672e-07" ixy="0.0" ixz="1.6627201444741986e-08" iyy="4.5858890818052145e-07" iyz="0.0" izz="4.763437433668899e-07" />
+      <inertia ixx="1.46297972378e-07" ixy="0.0" ixz="1.66272014447e-08" iyy="4.58588908181e-07" iyz="0.0" izz="4.76343743367e-07" />
     </inertial>
     <visual name="ring_ap_visual_0_0">
       <geometry>
@@ -1100,7 +1100,7 @@
     <inertial>
       <origin xyz="-0.001103909834090481 0.0 0.02207819668180962" rpy="0.0 0.0 0.0" />
       <mass value="0.0127" />
-      <inertia ixx="3.4437004419621925e-06" ixy="0.0" ixz="1.4570823117306608e-07" iyy="3.432506286169915e-06" iyz="0.0" izz="5.36821230059524e-07" />
+      <inertia ixx="3.44370044196e-06" ixy="0.0" ixz="1.45708231173e-07" iyy="3.43250628617e-06" iyz="0.0" izz="5.3682123006e-07" />
     </inertial>
     <visual name="ring_pp_visual_0_0">
       <geometry>
@@ -1153,7 +1153,7 @@
     <inertial>
       <origin xyz="0.00041306352210413935 0.0 0.019956466249332748" rpy="0.0 0.0 0.0" />
       <mass value="0.0467" />
-      <inertia ixx="1.0749662493913977e-05" ixy="0.0" ixz="-2.9646003778527876e-07" iyy="1.0809209703799111e-05" iyz="0.0" izz="1.9483670951231607e-06" />
+      <inertia ixx="1.07496624939e-05" ixy="0.0" ixz="-2.96460037785e-07" iyy="1.08092097038e-05" iyz="0.0" izz="1.94836709512e-06" />
     </inertial>
     <visual name="ring_dp_visual_0_0">
       <geometry>
@@ -1206,7 +1206,7 @@
     <inertial>
       <origin xyz="0.011850679268721433 0.0 -0.0006657684982427772" rpy="0.0 0.0 0.0" />
       <mass value="0.0041" />
-      <inertia ixx="1.0849078914716175e-07" ixy="0.0" ixz="1.2120261953945237e-08" iyy="3.045578255312698e-07" iyz="0.0" izz="3.235505383344687e-07" />
+      <inertia ixx="1.08490789147e-07" ixy="0.0" ixz="1.21202619539e-08" iyy="3.04557825531e-07" iyz="0.0" izz="3.23550538334e-07" />
     </inertial>
     <visual name="pinky_ap_visual_0_0">
       <geometry>
@@ -1241,7 +1241,7 @@
     <inertial>
       <origin xyz="-0.0005763816282471916 0.0 0.01786783047566294" rpy="0.0 0.0 0.0" />
       <mass value="0.0081" />
-      <inertia ixx="1.4590732878038511e-06" ixy="0.0" ixz="3.8267417876718684e-08" iyy="1.4429802427441954e-06" iyz="0.0" izz="2.7401776646030455e-07" />
+      <inertia ixx="1.4590732878e-06" ixy="0.0" ixz="3.82674178767e-08" iyy="1.44298024274e-06" iyz="0.0" izz="2.7401776646e-07" />
     </inertial>
     <visual name="pinky_pp_visual_0_0">
       <geometry>
@@ -1294,7 +1294,7 @@
     <inertial>
       <origin xyz="0.00043270268734730985 0.0 0.016689534685529233" rpy="0.0 0.0 0.0" />
       <mass value="0.0332" />
-      <inertia ixx="5.5431589767738925e-06" ixy="0.0" ixz="-1.8223595973650992e-07" iyy="5.587222939404483e-06" iyz="0.0" izz="1.1131359742890187e-06" />
+      <inertia ixx="5.54315897677e-06" ixy="0.0" ixz="-1.82235959737e-07" iyy="5.5872229394e-06" iyz="0.0" izz="1.11313597429e-06" />
     </inertial>
     <visual name="pinky_dp_visual_0_0">
       <geometry>
@@ -1623,25 +1623,25 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
   </joint>
   <joint name="left_arm/hand_mount" type="fixed">
-    <origin xyz="-0.008227915216 0.01816215602 0.15" rpy="1.570796327 2.289834988e-16 -0.1" />
+    <origin xyz="-0.008227915216 0.01816215602 0.15" rpy="1.570796327 0 -0.1" />
     <parent link="left_arm/flange" />
     <child link="left_hand/forearm" />
   </joint>
   <link name="right_arm/base">
     <inertial>
-      <origin xyz="0 0 0.03125" rpy="3.141592654 -0 0" />
+      <origin xyz="0 0 0.03125" rpy="3.141592654 0 0" />
       <mass value="1.1432285" />
       <inertia ixx="0.002076109275" ixy="0" ixz="0" iyy="0.002076109275" iyz="0" izz="0.001044129254" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0.03125" rpy="0 -0 0" />
+      <origin xyz="0 0 0.03125" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.045" length="0.0625" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0.03125" rpy="0 -0 0" />
+      <origin xyz="0 0 0.03125" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.045" length="0.0625" />
       </geometry>
@@ -1662,7 +1662,7 @@
     </visual>
   </link>
   <joint name="right_arm/mount" type="fixed">
-    <origin xyz="0 -0.031 0.698" rpy="1.570796327 -0 0" />
+    <origin xyz="0 -0.031 0.698" rpy="1.570796327 0 0" />
     <parent link="world" />
     <child link="right_arm/base" />
   </joint>
@@ -1673,14 +1673,14 @@
       <inertia ixx="0.002116919981" ixy="0" ixz="0" iyy="0.002115836361" iyz="0" izz="0.00113965274" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.04725" length="0.081" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.04725" length="0.081" />
       </geometry>
@@ -1714,7 +1714,7 @@
     </visual>
   </link>
   <joint name="right_arm/joint1" type="revolute">
-    <origin xyz="0 0 0.0625" rpy="0 -0 0" />
+    <origin xyz="0 0 0.0625" rpy="0 0 0" />
     <parent link="right_arm/base" />
     <child link="right_arm/link1" />
     <axis xyz="0 0 1" />
@@ -1727,14 +1727,14 @@
       <inertia ixx="0.0004842243333" ixy="0" ixz="0" iyy="0.0004834240754" iyz="0" izz="0.0002184734595" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="-0 -1.570796327 0" />
+      <origin xyz="0 0 0" rpy="0 -1.570796327 0" />
       <geometry>
         <cylinder radius="0.042" length="0.072" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="-0 -1.570796327 0" />
+      <origin xyz="0 0 0" rpy="0 -1.570796327 0" />
       <geometry>
         <cylinder radius="0.042" length="0.072" />
       </geometry>
@@ -1768,7 +1768,7 @@
     </visual>
   </link>
   <joint name="right_arm/joint2" type="revolute">
-    <origin xyz="-0.0301 0 0.06" rpy="1.570796327 -0 0" />
+    <origin xyz="-0.0301 0 0.06" rpy="1.570796327 0 0" />
     <parent link="right_arm/link1" />
     <child link="right_arm/link2" />
     <axis xyz="-1 0 0" />
@@ -1781,27 +1781,27 @@
       <inertia ixx="0.004809212425" ixy="0" ixz="0" iyy="0.00480910566" iyz="0" izz="0.0008514795314" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.042" length="0.072" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.042" length="0.072" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 0.01575 0.076875" rpy="-0.2020815612 -0 0" />
+      <origin xyz="0 0.01575 0.076875" rpy="-0.2020815612 0 0" />
       <geometry>
         <cylinder radius="0.04" length="0.1569436603" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0.01575 0.076875" rpy="-0.2020815612 -0 0" />
+      <origin xyz="0 0.01575 0.076875" rpy="-0.2020815612 0 0" />
       <geometry>
         <cylinder radius="0.04" length="0.1569436603" />
       </geometry>
@@ -1822,7 +1822,7 @@
     </visual>
   </link>
   <joint name="right_arm/joint3" type="revolute">
-    <origin xyz="0.0301 0 0.06625" rpy="0 -0 0" />
+    <origin xyz="0.0301 0 0.06625" rpy="0 0 0" />
     <parent link="right_arm/link2" />
     <child link="right_arm/link3" />
     <axis xyz="0 0 1" />
@@ -1835,27 +1835,27 @@
       <inertia ixx="0.003253116786" ixy="0" ixz="0" iyy="0.003249777085" iyz="0" izz="0.0009752622201" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="-1.570796327 -0 0" />
+      <origin xyz="0 0 0" rpy="-1.570796327 0 0" />
       <geometry>
         <cylinder radius="0.0399" length="0.0684" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="-1.570796327 -0 0" />
+      <origin xyz="0 0 0" rpy="-1.570796327 0 0" />
       <geometry>
         <cylinder radius="0.0399" length="0.0684" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 -0.01575 0.04775" rpy="0.3186059107 -0 0" />
+      <origin xyz="0 -0.01575 0.04775" rpy="0.3186059107 0 0" />
       <geometry>
         <cylinder radius="0.038" length="0.1005609268" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 -0.01575 0.04775" rpy="0.3186059107 -0 0" />
+      <origin xyz="0 -0.01575 0.04775" rpy="0.3186059107 0 0" />
       <geometry>
         <cylinder radius="0.038" length="0.1005609268" />
       </geometry>
@@ -1876,7 +1876,7 @@
     </visual>
   </link>
   <joint name="right_arm/joint4" type="revolute">
-    <origin xyz="0 0.0315 0.15375" rpy="0 -0 0" />
+    <origin xyz="0 0.0315 0.15375" rpy="0 0 0" />
     <parent link="right_arm/link3" />
     <child link="right_arm/link4" />
     <axis xyz="0 1 0" />
@@ -1889,14 +1889,14 @@
       <inertia ixx="0.00167218986" ixy="0" ixz="0" iyy="0.00167209376" iyz="0" izz="0.0003341009488" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.03675" length="0.063" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.03675" length="0.063" />
       </geometry>
@@ -1930,7 +1930,7 @@
     </visual>
   </link>
   <joint name="right_arm/joint5" type="revolute">
-    <origin xyz="0 -0.0315 0.0955" rpy="0 -0 0" />
+    <origin xyz="0 -0.0315 0.0955" rpy="0 0 0" />
     <parent link="right_arm/link4" />
     <child link="right_arm/link5" />
     <axis xyz="0 0 1" />
@@ -1938,32 +1938,32 @@
   </joint>
   <link name="right_arm/link6">
     <inertial>
-      <origin xyz="-0.01046229571 0 0" rpy="1.570796327 -0 1.570796327" />
+      <origin xyz="-0.01046229571 0 0" rpy="1.570796327 0 1.570796327" />
       <mass value="0.3540203" />
       <inertia ixx="0.0002799455654" ixy="0" ixz="0" iyy="0.0002799455654" iyz="0" izz="0.0001787046475" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="-0 1.570796327 0" />
+      <origin xyz="0 0 0" rpy="0 1.570796327 0" />
       <geometry>
         <cylinder radius="0.0336" length="0.0576" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="-0 1.570796327 0" />
+      <origin xyz="0 0 0" rpy="0 1.570796327 0" />
       <geometry>
         <cylinder radius="0.0336" length="0.0576" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="-0.01875 0 0" rpy="-0 -1.570796327 0" />
+      <origin xyz="-0.01875 0 0" rpy="0 -1.570796327 0" />
       <geometry>
         <cylinder radius="0.032" length="0.0375" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="-0.01875 0 0" rpy="-0 -1.570796327 0" />
+      <origin xyz="-0.01875 0 0" rpy="0 -1.570796327 0" />
       <geometry>
         <cylinder radius="0.032" length="0.0375" />
       </geometry>
@@ -1984,7 +1984,7 @@
     </visual>
   </link>
   <joint name="right_arm/joint6" type="revolute">
-    <origin xyz="0.0375 0 0.1205" rpy="0 -0 0" />
+    <origin xyz="0.0375 0 0.1205" rpy="0 0 0" />
     <parent link="right_arm/link5" />
     <child link="right_arm/link6" />
     <axis xyz="1 0 0" />
@@ -1997,27 +1997,27 @@
       <inertia ixx="0.001150097946" ixy="0" ixz="0" iyy="0.001149125105" iyz="0" izz="0.0002778535081" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="-1.570796327 -0 0" />
+      <origin xyz="0 0 0" rpy="-1.570796327 0 0" />
       <geometry>
         <cylinder radius="0.0336" length="0.0576" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="-1.570796327 -0 0" />
+      <origin xyz="0 0 0" rpy="-1.570796327 0 0" />
       <geometry>
         <cylinder radius="0.0336" length="0.0576" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 -0.00225 0.05005" rpy="0.04492479757 -0 0" />
+      <origin xyz="0 -0.00225 0.05005" rpy="0.04492479757 0 0" />
       <geometry>
         <cylinder radius="0.032" length="0.1002010978" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 -0.00225 0.05005" rpy="0.04492479757 -0 0" />
+      <origin xyz="0 -0.00225 0.05005" rpy="0.04492479757 0 0" />
       <geometry>
         <cylinder radius="0.032" length="0.1002010978" />
       </geometry>
@@ -2038,7 +2038,7 @@
     </visual>
   </link>
   <joint name="right_arm/joint7" type="revolute">
-    <origin xyz="-0.0375 0 0" rpy="0 -0 0" />
+    <origin xyz="-0.0375 0 0" rpy="0 0 0" />
     <parent link="right_arm/link6" />
     <child link="right_arm/link7" />
     <axis xyz="0 1 0" />
@@ -2046,7 +2046,7 @@
   </joint>
   <link name="right_arm/flange" />
   <joint name="right_arm/flange_fixed" type="fixed">
-    <origin xyz="0 -0.0045 0.1001" rpy="0 -0 0" />
+    <origin xyz="0 -0.0045 0.1001" rpy="0 0 0" />
     <parent link="right_arm/link7" />
     <child link="right_arm/flange" />
   </joint>
@@ -2069,7 +2069,7 @@
     <inertial>
       <origin xyz="-0.01 -0.05500000000000001 0.0021036585365853656" rpy="0.0 0.0 0.0" />
       <mass value="0.65" />
-      <inertia ixx="0.0022091395604055125" ixy="0.0" ixz="0.0" iyy="0.0006439157799177078" iyz="0.0" izz="0.002321168495934959" />
+      <inertia ixx="0.00220913956041" ixy="0.0" ixz="0.0" iyy="0.000643915779918" iyz="0.0" izz="0.00232116849593" />
     </inertial>
     <visual name="forearm_visual_0_0">
       <geometry>
@@ -2096,7 +2096,7 @@
     <inertial>
       <origin xyz="0.0 9.185571054235708e-19 0.019353167544935945" rpy="0.0 0.0 0.0" />
       <mass value="0.1857" />
-      <inertia ixx="0.00010842856975748873" ixy="2.1696074173911464e-21" ixz="-7.052966104933725e-38" iyy="6.184995124064891e-05" iyz="5.022398093502156e-22" izz="9.270999204197809e-05" />
+      <inertia ixx="0.000108428569757" ixy="2.16960741739e-21" ixz="-7.05296610493e-38" iyy="6.18499512406e-05" iyz="5.0223980935e-22" izz="9.2709992042e-05" />
     </inertial>
     <visual name="tower_visual_0_0">
       <geometry>
@@ -2137,7 +2137,7 @@
     <inertial>
       <origin xyz="0.003698482674834975 -0.002326934293434795 0.03954470605147617" rpy="0.0 0.0 0.0" />
       <mass value="0.1354" />
-      <inertia ixx="6.046271688482538e-05" ixy="-2.657459894758813e-07" ixz="-3.688961131045382e-07" iyy="0.00013021633413317905" iyz="-1.5655967701361284e-08" izz="8.292785408224185e-05" />
+      <inertia ixx="6.04627168848e-05" ixy="-2.65745989476e-07" ixz="-3.68896113105e-07" iyy="0.000130216334133" iyz="-1.56559677014e-08" izz="8.29278540822e-05" />
     </inertial>
     <visual name="carpals_visual_0_0">
       <geometry>
@@ -2192,7 +2192,7 @@
     <inertial>
       <origin xyz="-0.00221155988283345 0.0 -0.0015252454721729441" rpy="0.0 0.0 0.0" />
       <mass value="0.008" />
-      <inertia ixx="2.0989616172241764e-07" ixy="0.0" ixz="-4.120599004376935e-08" iyy="3.1064790505722863e-07" iyz="0.0" izz="3.2723878900501185e-07" />
+      <inertia ixx="2.09896161722e-07" ixy="0.0" ixz="-4.12059900438e-08" iyy="3.10647905057e-07" iyz="0.0" izz="3.27238789005e-07" />
     </inertial>
     <visual name="thumb_tp_visual_0_0">
       <geometry>
@@ -2227,7 +2227,7 @@
     <inertial>
       <origin xyz="-0.014000000000000002 0.0 0.0" rpy="0.0 0.0 0.0" />
       <mass value="0.007" />
-      <inertia ixx="2.168511958762886e-07" ixy="0.0" ixz="0.0" iyy="1.0116404570446735e-06" iyz="0.0" izz="1.0116404570446735e-06" />
+      <inertia ixx="2.16851195876e-07" ixy="0.0" ixz="0.0" iyy="1.01164045704e-06" iyz="0.0" izz="1.01164045704e-06" />
     </inertial>
     <visual name="thumb_ap_visual_0_0">
       <geometry>
@@ -2273,7 +2273,7 @@
     <inertial>
       <origin xyz="0.00043966971828799794 0.0 0.017930569014784067" rpy="0.0 0.0 0.0" />
       <mass value="0.0105" />
-      <inertia ixx="2.027733022618328e-06" ixy="0.0" ixz="-3.337984282994388e-08" iyy="2.0135724932695756e-06" iyz="0.0" izz="3.9077604767609965e-07" />
+      <inertia ixx="2.02773302262e-06" ixy="0.0" ixz="-3.33798428299e-08" iyy="2.01357249327e-06" iyz="0.0" izz="3.90776047676e-07" />
     </inertial>
     <visual name="thumb_pp_visual_0_0">
       <geometry>
@@ -2326,7 +2326,7 @@
     <inertial>
       <origin xyz="-0.000542427605690647 0.0 0.012346286953889616" rpy="0.0 0.0 0.0" />
       <mass value="0.0082" />
-      <inertia ixx="9.490012222699902e-07" ixy="0.0" ixz="3.8713300671404835e-08" iyy="9.621562273525063e-07" iyz="0.0" izz="3.0003337933334865e-07" />
+      <inertia ixx="9.4900122227e-07" ixy="0.0" ixz="3.87133006714e-08" iyy="9.62156227353e-07" iyz="0.0" izz="3.00033379333e-07" />
     </inertial>
     <visual name="thumb_dp_visual_0_0">
       <geometry>
@@ -2379,7 +2379,7 @@
     <inertial>
       <origin xyz="-0.012160052773826395 0.0 -0.0006333360819701248" rpy="0.0 0.0 0.0" />
       <mass value="0.0046" />
-      <inertia ixx="1.37297430478198e-07" ixy="0.0" ixz="-1.52272797307178e-08" iyy="4.1190687975860847e-07" iyz="0.0" izz="4.2886811382200486e-07" />
+      <inertia ixx="1.37297430478e-07" ixy="0.0" ixz="-1.52272797307e-08" iyy="4.11906879759e-07" iyz="0.0" izz="4.28868113822e-07" />
     </inertial>
     <visual name="index_ap_visual_0_0">
       <geometry>
@@ -2414,7 +2414,7 @@
     <inertial>
       <origin xyz="0.0008321488703598508 0.0 0.02052633880220965" rpy="0.0 0.0 0.0" />
       <mass value="0.0114" />
-      <inertia ixx="2.7725896120703884e-06" ixy="0.0" ixz="-9.3217840148087e-08" iyy="2.758883271876006e-06" iyz="0.0" izz="4.769953233785342e-07" />
+      <inertia ixx="2.77258961207e-06" ixy="0.0" ixz="-9.32178401481e-08" iyy="2.75888327188e-06" iyz="0.0" izz="4.76995323379e-07" />
     </inertial>
     <visual name="index_pp_visual_0_0">
       <geometry>
@@ -2467,7 +2467,7 @@
     <inertial>
       <origin xyz="-0.0004286649544241326 0.0 0.01891166339326182" rpy="0.0 0.0 0.0" />
       <mass value="0.0468" />
-      <inertia ixx="9.95699547672257e-06" ixy="0.0" ixz="2.8915343868654847e-07" iyy="1.0018611125757755e-05" iyz="0.0" izz="1.9462090206623194e-06" />
+      <inertia ixx="9.95699547672e-06" ixy="0.0" ixz="2.89153438687e-07" iyy="1.00186111258e-05" iyz="0.0" izz="1.94620902066e-06" />
     </inertial>
     <visual name="index_dp_visual_0_0">
       <geometry>
@@ -2520,7 +2520,7 @@
     <inertial>
       <origin xyz="-0.012558233920605618 0.0 -0.0006310670311862119" rpy="0.0 0.0 0.0" />
       <mass value="0.0049" />
-      <inertia ixx="1.4629797237756672e-07" ixy="0.0" ixz="-1.6627201444741986e-08" iyy="4.5858890818052145e-07" iyz="0.0" izz="4.763437433668899e-07" />
+      <inertia ixx="1.46297972378e-07" ixy="0.0" ixz="-1.66272014447e-08" iyy="4.58588908181e-07" iyz="0.0" izz="4.76343743367e-07" />
     </inertial>
     <visual name="middle_ap_visual_0_0">
       <geometry>
@@ -2555,7 +2555,7 @@
     <inertial>
       <origin xyz="0.001103909834090481 0.0 0.02207819668180962" rpy="0.0 0.0 0.0" />
       <mass value="0.0127" />
-      <inertia ixx="3.4437004419621925e-06" ixy="0.0" ixz="-1.4570823117306608e-07" iyy="3.432506286169915e-06" iyz="0.0" izz="5.36821230059524e-07" />
+      <inertia ixx="3.44370044196e-06" ixy="0.0" ixz="-1.45708231173e-07" iyy="3.43250628617e-06" iyz="0.0" izz="5.3682123006e-07" />
     </inertial>
     <visual name="middle_pp_visual_0_0">
       <geometry>
@@ -2608,7 +2608,7 @@
     <inertial>
       <origin xyz="-0.00041306352210413935 0.0 0.019956466249332748" rpy="0.0 0.0 0.0" />
       <mass value="0.0467" />
-      <inertia ixx="1.0749662493913977e-05" ixy="0.0" ixz="2.9646003778527876e-07" iyy="1.0809209703799111e-05" iyz="0.0" izz="1.9483670951231607e-06" />
+      <inertia ixx="1.07496624939e-05" ixy="0.0" ixz="2.96460037785e-07" iyy="1.08092097038e-05" iyz="0.0" izz="1.94836709512e-06" />
     </inertial>
     <visual name="middle_dp_visual_0_0">
       <geometry>
@@ -2661,7 +2661,7 @@
     <inertial>
       <origin xyz="-0.012558233920605618 0.0 -0.0006310670311862119" rpy="0.0 0.0 0.0" />
       <mass value="0.0049" />
-      <inertia ixx="1.4629797237756672e-07" ixy="0.0" ixz="-1.6627201444741986e-08" iyy="4.5858890818052145e-07" iyz="0.0" izz="4.763437433668899e-07" />
+      <inertia ixx="1.46297972378e-07" ixy="0.0" ixz="-1.66272014447e-08" iyy="4.58588908181e-07" iyz="0.0" izz="4.76343743367e-07" />
     </inertial>
     <visual name="ring_ap_visual_0_0">
       <geometry>
@@ -2696,7 +2696,7 @@
     <inertial>
       <origin xyz="0.001103909834090481 0.0 0.02207819668180962" rpy="0.0 0.0 0.0" />
       <mass value="0.0127" />
-      <inertia ixx="3.4437004419621925e-06" ixy="0.0" ixz="-1.4570823117306608e-07" iyy="3.432506286169915e-06" iyz="0.0" izz="5.36821230059524e-07" />
+      <inertia ixx="3.44370044196e-06" ixy="0.0" ixz="-1.45708231173e-07" iyy="3.43250628617e-06" iyz="0.0" izz="5.3682123006e-07" />
     </inertial>
     <visual name="ring_pp_visual_0_0">
       <geometry>
@@ -2749,7 +2749,7 @@
     <inertial>
       <origin xyz="-0.00041306352210413935 0.0 0.019956466249332748" rpy="0.0 0.0 0.0" />
       <mass value="0.0467" />
-      <inertia ixx="1.0749662493913977e-05" ixy="0.0" ixz="2.9646003778527876e-07" iyy="1.0809209703799111e-05" iyz="0.0" izz="1.9483670951231607e-06" />
+      <inertia ixx="1.07496624939e-05" ixy="0.0" ixz="2.96460037785e-07" iyy="1.08092097038e-05" iyz="0.0" izz="1.94836709512e-06" />
     </inertial>
     <visual name="ring_dp_visual_0_0">
       <geometry>
@@ -2802,7 +2802,7 @@
     <inertial>
       <origin xyz="-0.011850679268721433 0.0 -0.0006657684982427772" rpy="0.0 0.0 0.0" />
       <mass value="0.0041" />
-      <inertia ixx="1.0849078914716175e-07" ixy="0.0" ixz="-1.2120261953945237e-08" iyy="3.045578255312698e-07" iyz="0.0" izz="3.235505383344687e-07" />
+      <inertia ixx="1.08490789147e-07" ixy="0.0" ixz="-1.21202619539e-08" iyy="3.04557825531e-07" iyz="0.0" izz="3.23550538334e-07" />
     </inertial>
     <visual name="pinky_ap_visual_0_0">
       <geometry>
@@ -2837,7 +2837,7 @@
     <inertial>
       <origin xyz="0.0005763816282471916 0.0 0.01786783047566294" rpy="0.0 0.0 0.0" />
       <mass value="0.0081" />
-      <inertia ixx="1.4590732878038511e-06" ixy="0.0" ixz="-3.8267417876718684e-08" iyy="1.4429802427441954e-06" iyz="0.0" izz="2.7401776646030455e-07" />
+      <inertia ixx="1.4590732878e-06" ixy="0.0" ixz="-3.82674178767e-08" iyy="1.44298024274e-06" iyz="0.0" izz="2.7401776646e-07" />
     </inertial>
     <visual name="pinky_pp_visual_0_0">
       <geometry>
@@ -2890,7 +2890,7 @@
     <inertial>
       <origin xyz="-0.00043270268734730985 0.0 0.016689534685529233" rpy="0.0 0.0 0.0" />
       <mass value="0.0332" />
-      <inertia ixx="5.5431589767738925e-06" ixy="0.0" ixz="1.8223595973650992e-07" iyy="5.587222939404483e-06" iyz="0.0" izz="1.1131359742890187e-06" />
+      <inertia ixx="5.54315897677e-06" ixy="0.0" ixz="1.82235959737e-07" iyy="5.5872229394e-06" iyz="0.0" izz="1.11313597429e-06" />
     </inertial>
     <visual name="pinky_dp_visual_0_0">
       <geometry>
@@ -3219,7 +3219,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
   </joint>
   <joint name="right_arm/hand_mount" type="fixed">
-    <origin xyz="-0.008227915216 -0.01816215602 0.15" rpy="1.570796327 -2.289834988e-16 -3.041592654" />
+    <origin xyz="-0.008227915216 -0.01816215602 0.15" rpy="1.570796327 0 -3.041592654" />
     <parent link="right_arm/flange" />
     <child link="right_hand/forearm" />
   </joint>

@@ -9,19 +9,19 @@
   <link name="world" />
   <link name="right_arm/base">
     <inertial>
-      <origin xyz="0 0 0.1665" rpy="3.141592654 -0 0" />
+      <origin xyz="0 0 0.1665" rpy="3.141592654 0 0" />
       <mass value="2.814271" />
       <inertia ixx="0.04480541958" ixy="0" ixz="0" iyy="0.04480541958" iyz="0" izz="0.005699597313" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0.1665" rpy="0 -0 0" />
+      <origin xyz="0 0 0.1665" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.065" length="0.333" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0.1665" rpy="0 -0 0" />
+      <origin xyz="0 0 0.1665" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.065" length="0.333" />
       </geometry>
@@ -42,32 +42,32 @@
     </visual>
   </link>
   <joint name="right_arm/mount" type="fixed">
-    <origin xyz="0 0 0" rpy="0 -0 0" />
+    <origin xyz="0 0 0" rpy="0 0 0" />
     <parent link="world" />
     <child link="right_arm/base" />
   </joint>
   <link name="right_arm/link1">
     <inertial>
-      <origin xyz="0 0 0" rpy="3.141592654 -0 0" />
+      <origin xyz="0 0 0" rpy="3.141592654 0 0" />
       <mass value="4.970684" />
       <inertia ixx="0.009763666047" ixy="0" ixz="0" iyy="0.009763666047" iyz="0" izz="0.009864322398" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.063" length="0.108" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.063" length="0.108" />
       </geometry>
     </collision>
   </link>
   <joint name="right_arm/joint1" type="revolute">
-    <origin xyz="0 0 0.333" rpy="0 -0 0" />
+    <origin xyz="0 0 0.333" rpy="0 0 0" />
     <parent link="right_arm/base" />
     <child link="right_arm/link1" />
     <axis xyz="0 0 1" />
@@ -80,27 +80,27 @@
       <inertia ixx="0.01019450416" ixy="0" ixz="0" iyy="0.01019147574" iyz="0" izz="0.001152857937" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.063" length="0.108" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.063" length="0.108" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 -0.158 0" rpy="1.570796327 -0 0" />
+      <origin xyz="0 -0.158 0" rpy="1.570796327 0 0" />
       <geometry>
         <cylinder radius="0.06" length="0.316" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 -0.158 0" rpy="1.570796327 -0 0" />
+      <origin xyz="0 -0.158 0" rpy="1.570796327 0 0" />
       <geometry>
         <cylinder radius="0.06" length="0.316" />
       </geometry>
@@ -134,27 +134,27 @@
       <inertia ixx="0.009000630239" ixy="0" ixz="0" iyy="0.008978001413" iyz="0" izz="0.004796520246" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.05775" length="0.099" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.05775" length="0.099" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0.04125 0 0" rpy="-0 1.570796327 0" />
+      <origin xyz="0.04125 0 0" rpy="0 1.570796327 0" />
       <geometry>
         <cylinder radius="0.055" length="0.0825" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0.04125 0 0" rpy="-0 1.570796327 0" />
+      <origin xyz="0.04125 0 0" rpy="0 1.570796327 0" />
       <geometry>
         <cylinder radius="0.055" length="0.0825" />
       </geometry>
@@ -175,7 +175,7 @@
     </visual>
   </link>
   <joint name="right_arm/joint3" type="revolute">
-    <origin xyz="0 -0.316 0" rpy="1.570796327 -0 0" />
+    <origin xyz="0 -0.316 0" rpy="1.570796327 0 0" />
     <parent link="right_arm/link2" />
     <child link="right_arm/link3" />
     <axis xyz="0 0 1" />
@@ -188,14 +188,14 @@
       <inertia ixx="0.07765066486" ixy="0" ixz="0" iyy="0.07763908109" iyz="0" izz="0.005382287003" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.05775" length="0.099" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.05775" length="0.099" />
       </geometry>
@@ -229,7 +229,7 @@
     </visual>
   </link>
   <joint name="right_arm/joint4" type="revolute">
-    <origin xyz="0.0825 0 0" rpy="1.570796327 -0 0" />
+    <origin xyz="0.0825 0 0" rpy="1.570796327 0 0" />
     <parent link="right_arm/link3" />
     <child link="right_arm/link4" />
     <axis xyz="0 0 1" />
@@ -237,19 +237,19 @@
   </joint>
   <link name="right_arm/link5">
     <inertial>
-      <origin xyz="0 0 0" rpy="3.141592654 -0 0" />
+      <origin xyz="0 0 0" rpy="3.141592654 0 0" />
       <mass value="1.225946" />
       <inertia ixx="0.001672266966" ixy="0" ixz="0" iyy="0.001672266966" iyz="0" izz="0.001689506831" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.0525" length="0.09" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.0525" length="0.09" />
       </geometry>
@@ -269,27 +269,27 @@
       <inertia ixx="0.003951886648" ixy="0" ixz="0" iyy="0.003944742861" iyz="0" izz="0.001660002587" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.04725" length="0.081" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.04725" length="0.081" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0.044 0 0" rpy="-0 1.570796327 0" />
+      <origin xyz="0.044 0 0" rpy="0 1.570796327 0" />
       <geometry>
         <cylinder radius="0.045" length="0.088" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0.044 0 0" rpy="-0 1.570796327 0" />
+      <origin xyz="0.044 0 0" rpy="0 1.570796327 0" />
       <geometry>
         <cylinder radius="0.045" length="0.088" />
       </geometry>
@@ -310,7 +310,7 @@
     </visual>
   </link>
   <joint name="right_arm/joint6" type="revolute">
-    <origin xyz="0 0 0" rpy="1.570796327 -0 0" />
+    <origin xyz="0 0 0" rpy="1.570796327 0 0" />
     <parent link="right_arm/link5" />
     <child link="right_arm/link6" />
     <axis xyz="0 0 1" />
@@ -318,32 +318,32 @@
   </joint>
   <link name="right_arm/link7">
     <inertial>
-      <origin xyz="0 0 0.03578371388" rpy="0 -0 0" />
+      <origin xyz="0 0 0.03578371388" rpy="0 0 0" />
       <mass value="0.735522" />
       <inertia ixx="0.001959256796" ixy="0" ixz="0" iyy="0.001959256796" iyz="0" izz="0.0005822067481" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.042" length="0.072" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 -0 0" />
+      <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.042" length="0.072" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 0 0.0535" rpy="0 -0 0" />
+      <origin xyz="0 0 0.0535" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.04" length="0.107" />
       </geometry>
       <material name="arm_white" />
     </visual>
     <collision>
-      <origin xyz="0 0 0.0535" rpy="0 -0 0" />
+      <origin xyz="0 0 0.0535" rpy="0 0 0" />
       <geometry>
         <cylinder radius="0.04" length="0.107" />
       </geometry>
@@ -364,7 +364,7 @@
     </visual>
   </link>
   <joint name="right_arm/joint7" type="revolute">
-    <origin xyz="0.088 0 0" rpy="1.570796327 -0 0" />
+    <origin xyz="0.088 0 0" rpy="1.570796327 0 0" />
     <parent link="right_arm/link6" />
     <child link="right_arm/link7" />
     <axis xyz="0 0 1" />
@@ -372,7 +372,7 @@
   </joint>
   <link name="right_arm/flange" />
   <joint name="right_arm/flange_fixed" type="fixed">
-    <origin xyz="0 0 0.107" rpy="0 -0 0" />
+    <origin xyz="0 0 0.107" rpy="0 0 0" />
     <parent link="right_arm/link7" />
     <child link="right_arm/flange" />
   </joint>
@@ -395,7 +395,7 @@
     <inertial>
       <origin xyz="-0.01 -0.05500000000000001 0.0021036585365853656" rpy="0.0 0.0 0.0" />
       <mass value="0.65" />
-      <inertia ixx="0.0022091395604055125" ixy="0.0" ixz="0.0" iyy="0.0006439157799177078" iyz="0.0" izz="0.002321168495934959" />
+      <inertia ixx="0.00220913956041" ixy="0.0" ixz="0.0" iyy="0.000643915779918" iyz="0.0" izz="0.00232116849593" />
     </inertial>
     <visual name="forearm_visual_0_0">
       <geometry>
@@ -422,7 +422,7 @@
     <inertial>
       <origin xyz="0.0 9.185571054235708e-19 0.019353167544935945" rpy="0.0 0.0 0.0" />
       <mass value="0.1857" />
-      <inertia ixx="0.00010842856975748873" ixy="2.1696074173911464e-21" ixz="-7.052966104933725e-38" iyy="6.184995124064891e-05" iyz="5.022398093502156e-22" izz="9.270999204197809e-05" />
+      <inertia ixx="0.000108428569757" ixy="2.16960741739e-21" ixz="-7.05296610493e-38" iyy="6.18499512406e-05" iyz="5.0223980935e-22" izz="9.2709992042e-05" />
     </inertial>
     <visual name="tower_visual_0_0">
       <geometry>
@@ -463,7 +463,7 @@
     <inertial>
       <origin xyz="0.003698482674834975 -0.002326934293434795 0.03954470605147617" rpy="0.0 0.0 0.0" />
       <mass value="0.1354" />
-      <inertia ixx="6.046271688482538e-05" ixy="-2.657459894758813e-07" ixz="-3.688961131045382e-07" iyy="0.00013021633413317905" iyz="-1.5655967701361284e-08" izz="8.292785408224185e-05" />
+      <inertia ixx="6.04627168848e-05" ixy="-2.65745989476e-07" ixz="-3.68896113105e-07" iyy="0.000130216334133" iyz="-1.56559677014e-08" izz="8.29278540822e-05" />
     </inertial>
     <visual name="carpals_visual_0_0">
       <geometry>
@@ -518,7 +518,7 @@
     <inertial>
       <origin xyz="-0.00221155988283345 0.0 -0.0015252454721729441" rpy="0.0 0.0 0.0" />
       <mass value="0.008" />
-      <inertia ixx="2.0989616172241764e-07" ixy="0.0" ixz="-4.120599004376935e-08" iyy="3.1064790505722863e-07" iyz="0.0" izz="3.2723878900501185e-07" />
+      <inertia ixx="2.09896161722e-07" ixy="0.0" ixz="-4.12059900438e-08" iyy="3.10647905057e-07" iyz="0.0" izz="3.27238789005e-07" />
     </inertial>
     <visual name="thumb_tp_visual_0_0">
       <geometry>
@@ -553,7 +553,7 @@
     <inertial>
       <origin xyz="-0.014000000000000002 0.0 0.0" rpy="0.0 0.0 0.0" />
       <mass value="0.007" />
-      <inertia ixx="2.168511958762886e-07" ixy="0.0" ixz="0.0" iyy="1.0116404570446735e-06" iyz="0.0" izz="1.0116404570446735e-06" />
+      <inertia ixx="2.16851195876e-07" ixy="0.0" ixz="0.0" iyy="1.01164045704e-06" iyz="0.0" izz="1.01164045704e-06" />
     </inertial>
     <visual name="thumb_ap_visual_0_0">
       <geometry>
@@ -599,7 +599,7 @@
     <inertial>
       <origin xyz="0.00043966971828799794 0.0 0.017930569014784067" rpy="0.0 0.0 0.0" />
       <mass value="0.0105" />
-      <inertia ixx="2.027733022618328e-06" ixy="0.0" ixz="-3.337984282994388e-08" iyy="2.0135724932695756e-06" iyz="0.0" izz="3.9077604767609965e-07" />
+      <inertia ixx="2.02773302262e-06" ixy="0.0" ixz="-3.33798428299e-08" iyy="2.01357249327e-06" iyz="0.0" izz="3.90776047676e-07" />
     </inertial>
     <visual name="thumb_pp_visual_0_0">
       <geometry>
@@ -652,7 +652,7 @@
     <inertial>
       <origin xyz="-0.000542427605690647 0.0 0.012346286953889616" rpy="0.0 0.0 0.0" />
       <mass value="0.0082" />
-      <inertia ixx="9.490012222699902e-07" ixy="0.0" ixz="3.8713300671404835e-08" iyy="9.621562273525063e-07" iyz="0.0" izz="3.0003337933334865e-07" />
+      <inertia ixx="9.4900122227e-07" ixy="0.0" ixz="3.87133006714e-08" iyy="9.62156227353e-07" iyz="0.0" izz="3.00033379333e-07" />
     </inertial>
     <visual name="thumb_dp_visual_0_0">
       <geometry>
@@ -705,7 +705,7 @@
     <inertial>
       <origin xyz="-0.012160052773826395 0.0 -0.0006333360819701248" rpy="0.0 0.0 0.0" />
       <mass value="0.0046" />
-      <inertia ixx="1.37297430478198e-07" ixy="0.0" ixz="-1.52272797307178e-08" iyy="4.1190687975860847e-07" iyz="0.0" izz="4.2886811382200486e-07" />
+      <inertia ixx="1.37297430478e-07" ixy="0.0" ixz="-1.52272797307e-08" iyy="4.11906879759e-07" iyz="0.0" izz="4.28868113822e-07" />
     </inertial>
     <visual name="index_ap_visual_0_0">
       <geometry>
@@ -740,7 +740,7 @@
     <inertial>
       <origin xyz="0.0008321488703598508 0.0 0.02052633880220965" rpy="0.0 0.0 0.0" />
       <mass value="0.0114" />
-      <inertia ixx="2.7725896120703884e-06" ixy="0.0" ixz="-9.3217840148087e-08" iyy="2.758883271876006e-06" iyz="0.0" izz="4.769953233785342e-07" />
+      <inertia ixx="2.77258961207e-06" ixy="0.0" ixz="-9.32178401481e-08" iyy="2.75888327188e-06" iyz="0.0" izz="4.76995323379e-07" />
     </inertial>
     <visual name="index_pp_visual_0_0">
       <geometry>
@@ -793,7 +793,7 @@
     <inertial>
       <origin xyz="-0.0004286649544241326 0.0 0.01891166339326182" rpy="0.0 0.0 0.0" />
       <mass value="0.0468" />
-      <inertia ixx="9.95699547672257e-06" ixy="0.0" ixz="2.8915343868654847e-07" iyy="1.0018611125757755e-05" iyz="0.0" izz="1.9462090206623194e-06" />
+      <inertia ixx="9.95699547672e-06" ixy="0.0" ixz="2.89153438687e-07" iyy="1.00186111258e-05" iyz="0.0" izz="1.94620902066e-06" />
     </inertial>
     <visual name="index_dp_visual_0_0">
       <geometry>
@@ -846,7 +846,7 @@
     <inertial>
       <origin xyz="-0.012558233920605618 0.0 -0.0006310670311862119" rpy="0.0 0.0 0.0" />
       <mass value="0.0049" />
-      <inertia ixx="1.4629797237756672e-07" ixy="0.0" ixz="-1.6627201444741986e-08" iyy="4.5858890818052145e-07" iyz="0.0" izz="4.763437433668899e-07" />
+      <inertia ixx="1.46297972378e-07" ixy="0.0" ixz="-1.66272014447e-08" iyy="4.58588908181e-07" iyz="0.0" izz="4.76343743367e-07" />
     </inertial>
     <visual name="middle_ap_visual_0_0">
       <geometry>
@@ -881,7 +881,7 @@
     <inertial>
       <origin xyz="0.001103909834090481 0.0 0.02207819668180962" rpy="0.0 0.0 0.0" />
       <mass value="0.0127" />
-      <inertia ixx="3.4437004419621925e-06" ixy="0.0" ixz="-1.4570823117306608e-07" iyy="3.432506286169915e-06" iyz="0.0" izz="5.36821230059524e-07" />
+      <inertia ixx="3.44370044196e-06" ixy="0.0" ixz="-1.45708231173e-07" iyy="3.43250628617e-06" iyz="0.0" izz="5.3682123006e-07" />
     </inertial>
     <visual name="middle_pp_visual_0_0">
       <geometry>
@@ -934,7 +934,7 @@
     <inertial>
       <origin xyz="-0.00041306352210413935 0.0 0.019956466249332748" rpy="0.0 0.0 0.0" />
       <mass value="0.0467" />
-      <inertia ixx="1.0749662493913977e-05" ixy="0.0" ixz="2.9646003778527876e-07" iyy="1.0809209703799111e-05" iyz="0.0" izz="1.9483670951231607e-06" />
+      <inertia ixx="1.07496624939e-05" ixy="0.0" ixz="2.96460037785e-07" iyy="1.08092097038e-05" iyz="0.0" izz="1.94836709512e-06" />
     </inertial>
     <visual name="middle_dp_visual_0_0">
       <geometry>
@@ -987,7 +987,7 @@
     <inertial>
       <origin xyz="-0.012558233920605618 0.0 -0.0006310670311862119" rpy="0.0 0.0 0.0" />
       <mass value="0.0049" />
-      <inertia ixx="1.4629797237756672e-07" ixy="0.0" ixz="-1.6627201444741986e-08" iyy="4.5858890818052145e-07" iyz="0.0" izz="4.763437433668899e-07" />
+      <inertia ixx="1.46297972378e-07" ixy="0.0" ixz="-1.66272014447e-08" iyy="4.58588908181e-07" iyz="0.0" izz="4.76343743367e-07" />
     </inertial>
     <visual name="ring_ap_visual_0_0">
       <geometry>
@@ -1022,7 +1022,7 @@
     <inertial>
       <origin xyz="0.001103909834090481 0.0 0.02207819668180962" rpy="0.0 0.0 0.0" />
       <mass value="0.0127" />
-      <inertia ixx="3.4437004419621925e-06" ixy="0.0" ixz="-1.4570823117306608e-07" iyy="3.432506286169915e-06" iyz="0.0" izz="5.36821230059524e-07" />
+      <inertia ixx="3.44370044196e-06" ixy="0.0" ixz="-1.45708231173e-07" iyy="3.43250628617e-06" iyz="0.0" izz="5.3682123006e-07" />
     </inertial>
     <visual name="ring_pp_visual_0_0">
       <geometry>
@@ -1075,7 +1075,7 @@
     <inertial>
       <origin xyz="-0.00041306352210413935 0.0 0.019956466249332748" rpy="0.0 0.0 0.0" />
       <mass value="0.0467" />
-      <inertia ixx="1.0749662493913977e-05" ixy="0.0" ixz="2.9646003778527876e-07" iyy="1.0809209703799111e-05" iyz="0.0" izz="1.9483670951231607e-06" />
+      <inertia ixx="1.07496624939e-05" ixy="0.0" ixz="2.96460037785e-07" iyy="1.08092097038e-05" iyz="0.0" izz="1.94836709512e-06" />
     </inertial>
     <visual name="ring_dp_visual_0_0">
       <geometry>
@@ -1128,7 +1128,7 @@
     <inertial>
       <origin xyz="-0.011850679268721433 0.0 -0.0006657684982427772" rpy="0.0 0.0 0.0" />
       <mass value="0.0041" />
-      <inertia ixx="1.0849078914716175e-07" ixy="0.0" ixz="-1.2120261953945237e-08" iyy="3.045578255312698e-07" iyz="0.0" izz="3.235505383344687e-07" />
+      <inertia ixx="1.08490789147e-07" ixy="0.0" ixz="-1.21202619539e-08" iyy="3.04557825531e-07" iyz="0.0" izz="3.23550538334e-07" />
     </inertial>
     <visual name="pinky_ap_visual_0_0">
       <geometry>
@@ -1163,7 +1163,7 @@
     <inertial>
       <origin xyz="0.0005763816282471916 0.0 0.01786783047566294" rpy="0.0 0.0 0.0" />
       <mass value="0.0081" />
-      <inertia ixx="1.4590732878038511e-06" ixy="0.0" ixz="-3.8267417876718684e-08" iyy="1.4429802427441954e-06" iyz="0.0" izz="2.7401776646030455e-07" />
+      <inertia ixx="1.4590732878e-06" ixy="0.0" ixz="-3.82674178767e-08" iyy="1.44298024274e-06" iyz="0.0" izz="2.7401776646e-07" />
     </inertial>
     <visual name="pinky_pp_visual_0_0">
       <geometry>
@@ -1216,7 +1216,7 @@
     <inertial>
       <origin xyz="-0.00043270268734730985 0.0 0.016689534685529233" rpy="0.0 0.0 0.0" />
       <mass value="0.0332" />
-      <inertia ixx="5.5431589767738925e-06" ixy="0.0" ixz="1.8223595973650992e-07" iyy="5.587222939404483e-06" iyz="0.0" izz="1.1131359742890187e-06" />
+      <inertia ixx="5.54315897677e-06" ixy="0.0" ixz="1.82235959737e-07" iyy="5.5872229394e-06" iyz="0.0" izz="1.11313597429e-06" />
     </inertial>
     <visual name="pinky_dp_visual_0_0">
       <geometry>
@@ -1545,7 +1545,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
   </joint>
   <joint name="right_arm/hand_mount" type="fixed">
-    <origin xyz="-0.01926865979 -0.005126524163 0.15" rpy="1.570796327 -5.551115123e-17 2.35619449" />
+    <origin xyz="-0.01926865979 -0.005126524163 0.15" rpy="1.570796327 0 2.35619449" />
     <parent link="right_arm/flange" />
     <child link="right_hand/forearm" />
   </joint>

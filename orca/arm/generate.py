@@ -53,7 +53,9 @@ HandPath = Callable[[Side], Path]
 
 
 def _fmt(values: Any) -> str:
-    return " ".join(f"{float(v):.10g}" for v in np.ravel(values))
+    """Numbers as written in the files: 10 significant digits, and round-off below 1e-12 written as 0 (its last bits
+    differ between CPUs' math libraries, and the committed files must not depend on the machine that wrote them)."""
+    return " ".join(f"{0.0 if abs(float(v)) < 1e-12 else float(v):.10g}" for v in np.ravel(values))
 
 
 def hand_mount(mount: ArmMount, hand: Any | None = None) -> tuple[np.ndarray, Quat]:

@@ -42,6 +42,9 @@ def build_robot(desc: HandDescription):
     links = []
     for link in desc.links:
         com, inertia = link.inertial()
+        # 12 significant digits: the sums behind an inertia differ in their last bits between CPUs' math libraries,
+        # and the committed files must not depend on the machine that wrote them
+        inertia = np.array([[float(f"{v:.12g}") for v in row] for row in np.asarray(inertia, dtype=float)])
         origin = tf.translation(com)
         visuals, collisions = [], []
         for i, g in enumerate(link.geoms):
