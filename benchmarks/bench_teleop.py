@@ -143,7 +143,7 @@ def bench_quest(rate_hz: float, seconds: float, stream_hz: float = 90.0, extra: 
     n = int(seconds * stream_hz)
 
     async def client():
-        async with aiohttp.ClientSession() as s, s.ws_connect(src.url + "ws") as ws:
+        async with aiohttp.ClientSession() as s, s.ws_connect(src.ws_url) as ws:
             t0 = time.perf_counter()
             for i in range(n):
                 delay = t0 + i / stream_hz - time.perf_counter()

@@ -5,7 +5,9 @@ at 30 Hz (a moving gradient, compressible like a rendered scene; defined here), 
 real time for ``--seconds``, once per configuration: nothing attached; the legacy JSON MCAP; the Foxglove MCAP;
 the live Foxglove server with a WebSocket client subscribed to every channel; Rerun saving a .rrd; MCAP and
 Foxglove together.  Prints loop rate, tick p99, jitter p99, overruns, the recorder's tap p99 and MB per minute.
-Run: PYTHONPATH=. .venv/bin/python benchmarks/bench_viz.py [--seconds 10]
+Run: PYTHONPATH=. .venv/bin/python benchmarks/bench_viz.py [--seconds 10] (full run: about 2 min on 2 cores, one
+round of the six configurations).  ``--smoke``: 0.5 s per configuration, the same code paths; the figures mean
+nothing (the test suite runs it).
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
-from _machine import machine  # noqa: E402
+from _machine import machine, smoke_banner  # noqa: E402
 
 from orca.core.types import Image, Observation  # noqa: E402
 from orca.pipeline import make_component  # noqa: E402
@@ -140,7 +142,11 @@ def main() -> None:
     ap.add_argument("--seconds", type=float, default=10.0)
     ap.add_argument("--only", default=None, help="substring of one configuration's name")
     ap.add_argument("--rounds", type=int, default=1, help="interleaved rounds; the table shows medians (min-max)")
+    ap.add_argument("--smoke", action="store_true", help="0.5 s per configuration, 1 round; figures mean nothing")
     args = ap.parse_args()
+    if args.smoke:
+        smoke_banner()
+        args.seconds, args.rounds = 0.5, 1
     print(f"machine: {machine()}")
     print(f"pipeline: synthetic 30 Hz -> keyvector -> mock hand + 2 cameras 224x224 @ 30 Hz, 100 Hz, "
           f"{args.seconds:g} s x {args.rounds} rounds\n")
