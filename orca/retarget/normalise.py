@@ -20,11 +20,10 @@ y = z × x (thumb side).  Our wrist frame takes its normal from the (wrist, inde
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
-from orca.core.frames import DegeneratePalmError, to_wrist_frame
+from orca.core.frames import DegeneratePalmError, wrist_frame_rotation
 from orca.core.types import LANDMARK_NAMES
 
 __all__ = ["BadFrameError", "BoneCalibrator", "HUMAN_BONES", "normalise_landmarks", "bone_lengths", "palm_side_score"]
@@ -55,9 +54,9 @@ _BONE_B = np.array([b for _, b in HUMAN_BONES])
 def normalise_landmarks(points: np.ndarray, handedness: str = "right") -> tuple[np.ndarray, np.ndarray]:
     """``points`` (21, 3) in any frame → (landmarks in the wrist frame, R) with ``points = wrist + local @ R.T``.
 
-    The same frame as :func:`orca.core.frames.to_wrist_frame` (the tests check they agree to 1e-12), computed
-    with scalar arithmetic on the three palm points: this runs once per frame in the teleop loop, where numpy's
-    per-call overhead on 3-vectors would cost several times the work.  Raises :class:`BadFrameError` naming
+    The frame of :func:`orca.core.frames.wrist_frame_rotation` (scalar arithmetic on the palm points: this runs
+    once per frame in the teleop loop, where numpy's per-call overhead on 3-vectors would cost several times the
+    work), with the checks a frame from outside needs first.  Raises :class:`BadFrameError` naming
     what is wrong (shape, NaN/inf, degenerate palm).
     """
     p = np.asarray(points, dtype=np.float64)
@@ -66,30 +65,11 @@ def normalise_landmarks(points: np.ndarray, handedness: str = "right") -> tuple[
     if not np.isfinite(p).all():
         rows = sorted({int(i) for i in np.argwhere(~np.isfinite(p))[:, 0]})
         raise BadFrameError(f"landmarks hold NaN or inf at {', '.join(LANDMARK_NAMES[i] for i in rows)}")
-    (w0, w1, w2), (i0, i1, i2), (m0, m1, m2), (k0, k1, k2) = p[[0, 5, 9, 17]].tolist()
-    a0, a1, a2 = i0 - w0, i1 - w1, i2 - w2
-    b0, b1, b2 = k0 - w0, k1 - w1, k2 - w2
-    if handedness != "right":
-        a0, a1, a2, b0, b1, b2 = b0, b1, b2, a0, a1, a2
-    n0, n1, n2 = a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
-    nn = math.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
-    y0, y1, y2 = m0 - w0, m1 - w1, m2 - w2
-    if 0.5 * nn >= _MIN_PALM_AREA:
-        z0, z1, z2 = n0 / nn, n1 / nn, n2 / nn
-        d = y0 * z0 + y1 * z1 + y2 * z2
-        y0, y1, y2 = y0 - d * z0, y1 - d * z1, y2 - d * z2
-        ny = math.sqrt(y0 * y0 + y1 * y1 + y2 * y2)
-        if ny >= 1e-6:
-            y0, y1, y2 = y0 / ny, y1 / ny, y2 / ny
-            r = np.array(
-                [[y1 * z2 - y2 * z1, y0, z0], [y2 * z0 - y0 * z2, y1, z1], [y0 * z1 - y1 * z0, y2, z2]]
-            )
-            return (p - p[0]) @ r, r
-    try:  # degenerate: let orca.core.frames say why, in its words
-        to_wrist_frame(p, handedness)
+    try:  # the scalar-arithmetic frame of orca.core.frames (one implementation), its errors in this module's type
+        r = wrist_frame_rotation(p, handedness, min_area_m2=_MIN_PALM_AREA)
     except DegeneratePalmError as e:
         raise BadFrameError(str(e)) from None
-    raise BadFrameError("degenerate palm: the wrist frame is undefined; the frame is dropped")  # pragma: no cover
+    return (p - p[0]) @ r, r
 
 
 _BONE_DIFF = np.zeros((len(HUMAN_BONES), 21))
