@@ -42,7 +42,8 @@ def test_raw_mcap_beside_the_dataset(recorded):
     assert raws, "no raw MCAP beside the dataset"
     with open(raws[0], "rb") as fh:
         topics = {c.topic for c in make_reader(fh).get_summary().channels.values()}
-    assert {"sink.observation", "source.joints", "sink.top", "sink.wrist"} <= topics
+    # the pipeline's streams for replay, each camera once as a compressed image (the Foxglove layout)
+    assert {"sink.observation", "source.joints", "/camera/top", "/camera/wrist"} <= topics
 
 
 def test_no_staging_or_journal_left(recorded):
