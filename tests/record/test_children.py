@@ -23,7 +23,7 @@ SCRIPT = textwrap.dedent("""
 
     def encode(_):
         signal.signal(signal.SIGTERM, signal.SIG_IGN)  # as busy encoders effectively do
-        print(os.getpid(), flush=True)
+        os.write(1, f"{os.getpid()}\\n".encode())  # one write: two workers' lines never interleave
         time.sleep(60)
 
     with concurrent.futures.ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("fork")) as ex:
@@ -45,7 +45,12 @@ def _alive(pid: int) -> bool:
 def _children_after_parent_killed(mode: str) -> list[int]:
     p = subprocess.Popen([sys.executable, "-c", SCRIPT, mode], env=dict(os.environ, PYTHONPATH=str(ROOT)),
                          stdout=subprocess.PIPE, text=True)  # fmt: skip
-    pids = [int(p.stdout.readline()) for _ in range(2)]
+    pids: list[int] = []
+    while len(pids) < 2:
+        line = p.stdout.readline()
+        if not line:
+            raise AssertionError("the recorder-like script ended before its two workers started")
+        pids += [int(tok) for tok in line.split()]
     p.send_signal(signal.SIGKILL)
     p.wait(10)
     deadline = time.monotonic() + 5
