@@ -2,7 +2,7 @@
 config key, a changed API, a peer that moved) fails the suite instead of the next person who runs ``make bench``.
 
 Each runs as its own process, as ``make bench`` runs it, with this checkout first on ``PYTHONPATH``.  Smoke mode
-uses tiny sizes and data it makes itself (never ../shared), so nothing here depends on the machine's speed: the
+uses tiny sizes and data it makes itself (nothing outside the repo), so nothing here depends on the machine's speed: the
 only assertions are that the script finishes, says it was a smoke run, and prints no traceback.
 """
 
