@@ -62,7 +62,8 @@ class EmulatorProcess:
 
     def finish(self) -> dict:
         self.proc.send_signal(signal.SIGINT)
-        _, err = self.proc.communicate(timeout=10)
+        # Generous: on a loaded 2-core machine the emulator can take seconds to be scheduled, drain and print.
+        _, err = self.proc.communicate(timeout=60)
         line = [x for x in err.splitlines() if x.startswith("{")][-1]
         return json.loads(line)
 
