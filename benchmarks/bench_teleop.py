@@ -136,7 +136,8 @@ def bench_quest(rate_hz: float, seconds: float, stream_hz: float = 90.0, extra: 
     from orca.teleop.simulate import webxr_message
 
     TimedSink.latencies, TimedSink.in_pipeline = [], []
-    p, finish = _pipeline(["source=quest", "source.port=0", f"pipeline.rate_hz={rate_hz}", *extra])
+    overrides = ["source=quest", "source.port=0", "source.show_url=false", f"pipeline.rate_hz={rate_hz}", *extra]
+    p, finish = _pipeline(overrides)
     src = p.nodes["source"]
     while not (hasattr(src, "server") and src.server._ready.is_set()):
         time.sleep(0.01)

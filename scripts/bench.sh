@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Run every benchmarks/bench_*.py (what `make bench` does): on to the end even when one fails, then exit 1 naming
 # the ones that failed.  Extra arguments go to every script.
-#   scripts/bench.sh            full runs: about 20 min on 2 cores (each script says its own time at its top)
+#   scripts/bench.sh            full runs: about 25 min on 2 cores (each script says its own time at its top)
 #   scripts/bench.sh --smoke    every script in its smoke mode: about 1.5 min (the test suite runs the same)
 # PYTHON picks the interpreter (default .venv/bin/python), BENCH_DIR the folder (default benchmarks).
 set -uo pipefail
