@@ -21,7 +21,7 @@ def register(app: typer.Typer) -> None:
         import sys
 
         from orca.errors import OrcaError
-        from orca.teleop.publisher import Publisher, make_source
+        from orca.api.publish import Publisher, make_source
 
         target, token, source, overrides = None, None, "webcam", []
         tls: dict[str, str] = {}

@@ -32,7 +32,7 @@ def register(app: typer.Typer) -> None:
         """Teleoperate from a Quest 3: `orca quest retargeter=keyvector sink=sim` (other args: `orca run` overrides)."""
         import sys
 
-        from orca.teleop.quest_link import adb_reverse, check_link
+        from orca.api.quest import adb_reverse, check_link
 
         from orca.errors import ConfigError
 

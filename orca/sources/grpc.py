@@ -15,7 +15,7 @@ from pydantic import Field
 from orca.pipeline.component import ComponentConfig
 from orca.pipeline.registry import register
 from orca.teleop._runtime import is_loopback
-from orca.teleop.stream_source import StreamSource
+from orca.tracking.stream import StreamSource
 
 
 class GrpcSourceConfig(ComponentConfig):

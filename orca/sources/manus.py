@@ -16,7 +16,7 @@ from pydantic import Field
 from orca.core.types import HandFrame
 from orca.pipeline.component import ComponentConfig
 from orca.pipeline.registry import register
-from orca.teleop.stream_source import StreamSource
+from orca.tracking.stream import StreamSource
 
 
 class ManusConfig(ComponentConfig):

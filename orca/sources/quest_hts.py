@@ -17,7 +17,7 @@ from pydantic import Field
 from orca.errors import OrcaError
 from orca.pipeline.component import ComponentConfig
 from orca.pipeline.registry import register
-from orca.teleop.stream_source import StreamSource
+from orca.tracking.stream import StreamSource
 
 
 class QuestHTSConfig(ComponentConfig):

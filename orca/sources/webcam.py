@@ -9,7 +9,7 @@ from pydantic import Field
 
 from orca.errors import OrcaError
 from orca.pipeline.registry import register
-from orca.teleop.camera_source import MediaPipeSource, MediaPipeSourceConfig
+from orca.tracking.camera import MediaPipeSource, MediaPipeSourceConfig
 
 
 class WebcamConfig(MediaPipeSourceConfig):

@@ -1,7 +1,9 @@
-"""Teleoperation: trackers (webcam, video, Quest, Manus) → HandFrames, the operator→robot link, the teleop API.
+"""Teleoperation's wire formats and servers: WebXR/HTS/Manus decoders, the gRPC operator→robot link, the Quest
+page server, the MediaPipe tracker and the landmark conversions.
 
-The names below resolve lazily so ``import orca.teleop`` stays cheap; the sources themselves live in
-``orca/sources/`` (``source=webcam|video|quest|quest_hts|manus|grpc``).
+The sources built on them live in ``orca/sources/`` (``source=webcam|video|quest|quest_hts|manus|grpc``, with
+their bases in ``orca/tracking/``); the Python API users of the old stack know lives in ``orca/api/`` and keeps
+its old names here, resolved lazily so ``import orca.teleop`` stays cheap and imports nothing above this layer.
 """
 
 from __future__ import annotations
@@ -11,18 +13,18 @@ from orca._lazy import lazy_getattr
 from typing import TYPE_CHECKING
 
 _EXPORTS = {
-    "run": "orca.teleop.api",
-    "run_local": "orca.teleop.api",
-    "OrcaHandSink": "orca.teleop.api",
-    "OrcaHandSimSink": "orca.teleop.api",
-    "MockHandSink": "orca.teleop.api",
-    "MediaPipePublisher": "orca.teleop.sources",
+    "run": "orca.api.teleop",
+    "run_local": "orca.api.teleop",
+    "OrcaHandSink": "orca.api.teleop",
+    "OrcaHandSimSink": "orca.api.teleop",
+    "MockHandSink": "orca.api.teleop",
+    "MediaPipePublisher": "orca.api.publishers",
 }
 __all__ = sorted(_EXPORTS)
 
 if TYPE_CHECKING:  # pragma: no cover
-    from orca.teleop.api import MockHandSink, OrcaHandSimSink, OrcaHandSink, run, run_local
-    from orca.teleop.sources import MediaPipePublisher
+    from orca.api.publishers import MediaPipePublisher
+    from orca.api.teleop import MockHandSink, OrcaHandSimSink, OrcaHandSink, run, run_local
 
 
 __getattr__ = lazy_getattr(__name__, _EXPORTS, globals())

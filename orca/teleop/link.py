@@ -1,7 +1,7 @@
 """The operator → robot network link: HandFrames over gRPC (``orca/teleop/proto/hand_stream.proto``).
 
 The robot runs :class:`HandStreamServer` (inside ``source=grpc``); the operator runs :class:`HandStreamClient`
-(inside ``orca publish`` and :class:`orca.teleop.sources.MediaPipePublisher`).  The client keeps one latest-value
+(inside ``orca publish`` and :class:`orca.api.publishers.MediaPipePublisher`).  The client keeps one latest-value
 slot: when the network is slower than the tracker, older frames are overwritten, never queued.  It sends a
 heartbeat when it has nothing new for ``heartbeat_s`` and reconnects forever with a short back-off, so either
 side can restart.  The server binds loopback unless told otherwise, checks a shared token (metadata

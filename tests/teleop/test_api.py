@@ -10,7 +10,7 @@ import pytest
 
 import orca.teleop as teleop
 from orca.errors import OrcaError
-from orca.teleop.api import MockHandSink, override
+from orca.api.teleop import MockHandSink, override
 
 from .helpers import TEST_RETARGETER, run_while, server_ready, wait_for
 
@@ -23,6 +23,24 @@ def test_public_names_resolve():
     assert MediaPipePublisher is teleop.MediaPipePublisher
     with pytest.raises(AttributeError):
         teleop.NoSuchThing  # noqa: B018
+
+
+def test_old_module_paths_reexport_the_api_layer():
+    """The API moved to orca/api/ (above the components); the paths users and plugins import keep working."""
+    import orca.api.publish as publish
+    import orca.api.publishers as publishers
+    import orca.api.teleop as api_teleop
+    import orca.teleop.api as old_api
+    import orca.teleop.publisher as old_publisher
+    import orca.teleop.sources as old_sources
+
+    for name in old_api.__all__:
+        assert getattr(old_api, name) is getattr(api_teleop, name)
+    for name in old_publisher.__all__:
+        assert getattr(old_publisher, name) is getattr(publish, name)
+    for name in old_sources.__all__:
+        assert getattr(old_sources, name) is getattr(publishers, name)
+    assert teleop.run is api_teleop.run and teleop.OrcaHandSimSink is api_teleop.OrcaHandSimSink
 
 
 def test_sinks_are_config_overrides():

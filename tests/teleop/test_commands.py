@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from orca.teleop.quest_link import adb_reverse
+from orca.api.quest import adb_reverse
 
 ROOT = Path(__file__).resolve().parents[2]
 

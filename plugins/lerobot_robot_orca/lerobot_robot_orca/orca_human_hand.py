@@ -67,7 +67,7 @@ class OrcaHumanHand(Teleoperator):
             raise DeviceAlreadyConnectedError(f"{self} is already connected")
         from orca.core.hand_model import load_hand_model
         from orca.retarget import Retargeter
-        from orca.teleop.publisher import make_source
+        from orca.api.publish import make_source
 
         overrides = [o if o.startswith("source.") else f"source.{o}" for o in self.config.source_overrides]
         self._source = make_source(self.config.source, overrides)
@@ -80,7 +80,7 @@ class OrcaHumanHand(Teleoperator):
         self._thread.start()
 
     def _pump(self) -> None:
-        from orca.teleop.publisher import paced_frames
+        from orca.api.publish import paced_frames
 
         try:
             for frame in paced_frames(self._source, self._stop):
