@@ -74,7 +74,7 @@ def bench_help(n=7) -> list[float]:
 
 
 def bench_mcap(n=5000):
-    from orca.record.codec import codec_for
+    from orca.schema.codec import codec_for
     from orca.record.mcap import McapWriter
     from orca.sources.synthetic import HandPose, landmarks
     from orca.core.types import HandFrame

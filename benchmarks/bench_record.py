@@ -97,7 +97,7 @@ def bench_orca(frames, ctx, root: Path, vcodec: str = "libsvtav1") -> dict:
 def bench_lerobot(frames, ctx, root: Path) -> dict:
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
-    from orca.learn.contract import ObservationContract
+    from orca.schema.contract import ObservationContract
 
     contract = ObservationContract.from_task(ctx.task)
     ds = LeRobotDataset.create("local/bench", fps=30, features=contract.features(), root=root, robot_type="orca_hand",

@@ -10,8 +10,8 @@ from typing import TYPE_CHECKING, Any
 
 _EXPORTS: dict[str, str] = {
     "LeRobotPolicyAdapter": "orca.learn.policy",
-    "ObservationContract": "orca.learn.contract",
-    "CameraSpec": "orca.learn.contract",
+    "ObservationContract": "orca.schema.contract",
+    "CameraSpec": "orca.schema.contract",
     "evaluate": "orca.learn.evaluate",
     "EvalReport": "orca.learn.evaluate",
     "train": "orca.learn.train",
@@ -22,7 +22,7 @@ _EXPORTS: dict[str, str] = {
 __all__ = sorted(_EXPORTS)
 
 if TYPE_CHECKING:  # pragma: no cover
-    from orca.learn.contract import CameraSpec, ObservationContract
+    from orca.schema.contract import CameraSpec, ObservationContract
     from orca.learn.evaluate import EvalReport, evaluate
     from orca.learn.policy import LeRobotPolicyAdapter
     from orca.learn.stats import wilson_interval

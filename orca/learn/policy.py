@@ -21,7 +21,7 @@ from typing import Any
 
 from orca.core.types import Image, Observation, OrcaJointPositions
 from orca.errors import OrcaError
-from orca.learn.contract import IMAGE_PREFIX, STATE_KEY, CameraSpec, ObservationContract
+from orca.schema.contract import IMAGE_PREFIX, STATE_KEY, CameraSpec, ObservationContract
 
 log = logging.getLogger(__name__)
 

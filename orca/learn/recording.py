@@ -39,7 +39,7 @@ def _value(overrides: Sequence[str], key: str) -> str | None:
 def recording_overrides(overrides: Sequence[str]) -> tuple[list[str], list[str]]:
     """The user's overrides completed with recording's defaults, and one note per default applied."""
     from orca.config import compose
-    from orca.learn.contract import task_fps
+    from orca.schema.contract import task_fps
 
     out = list(overrides)
     notes: list[str] = []
@@ -79,7 +79,7 @@ def recording_overrides(overrides: Sequence[str]) -> tuple[list[str], list[str]]
         out.append("pipeline.duration_s=null")
     if not _given(out, "pipeline.wake_on_input"):
         out.append("pipeline.wake_on_input=false")  # ticks on the frame grid only: one tick per stored frame
-    from orca.learn.contract import ObservationContract
+    from orca.schema.contract import ObservationContract
 
     ObservationContract.from_task(task, cameras=rec.get("cameras"))  # unknown cameras: one line naming the fix
     if sink_type == "sim":

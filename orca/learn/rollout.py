@@ -2,7 +2,7 @@
 
 One :meth:`Rollout.step` is one pipeline tick: the policy sees the newest observation (state, camera images, task
 text), its joint targets go to ``sink.step`` as the ``command`` input, and the sink's outputs become the next
-observation, which is exactly the pairing the recorder stores (:mod:`orca.learn.contract`).
+observation, which is exactly the pairing the recorder stores (:mod:`orca.schema.contract`).
 
 :func:`step_policy` is the one-call form of the public API (``sink.step_policy(policy, task=...)``).
 """

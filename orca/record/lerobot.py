@@ -86,7 +86,7 @@ class LeRobotRecorder(Recorder):
 
     def __init__(self, config: LeRobotRecorderConfig, context: RunContext) -> None:
         super().__init__(config, context)
-        from orca.learn.contract import ObservationContract
+        from orca.schema.contract import ObservationContract
         from orca.record.episodes import EpisodeControl
 
         self.contract = ObservationContract.from_task(

@@ -33,7 +33,7 @@ from orca.errors import OrcaError
 from orca.pipeline.component import ComponentConfig, Recorder, RunContext
 from orca.pipeline.registry import register
 from orca.record.announce import announce, announce_file
-from orca.record.codec import BY_TYPE, Codec, codec_for
+from orca.schema.codec import BY_TYPE, Codec, codec_for
 
 
 class McapConfig(ComponentConfig):

@@ -18,7 +18,7 @@ from orca.core.types import HandFrame, OrcaJointPositions
 from orca.errors import OrcaError
 from orca.pipeline.component import ComponentConfig, Inputs, RunContext, Source
 from orca.pipeline.registry import register
-from orca.record.codec import BY_SCHEMA
+from orca.schema.codec import BY_SCHEMA
 
 
 class ReplayConfig(ComponentConfig):

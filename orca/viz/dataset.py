@@ -44,7 +44,7 @@ def open_dataset(root: Path, repo_id: str | None = None) -> Any:
 
 
 def _joint_order(ds: Any) -> list[str]:
-    from orca.learn.contract import ObservationContract
+    from orca.schema.contract import ObservationContract
 
     names = list(ObservationContract.from_features(ds.meta.features, ds.fps).joint_names)
     bad = [n for n in names if n not in JOINT_INDEX]

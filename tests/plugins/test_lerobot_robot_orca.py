@@ -51,7 +51,7 @@ def test_features_are_orcas_contract():
     wrist camera and the wrist joint are two features, and LeRobot's own schema builder makes 17-d state."""
     from lerobot.utils.feature_utils import hw_to_dataset_features
 
-    from orca.learn.contract import CameraSpec, ObservationContract
+    from orca.schema.contract import CameraSpec, ObservationContract
 
     robot = _robot(sim_cameras=["top", "wrist"], camera_width=96, camera_height=64)
     keys = {f"{j}.pos": float for j in JOINT_NAMES}

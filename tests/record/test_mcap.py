@@ -4,7 +4,7 @@ import pytest
 from orca.config import compose
 from orca.core.types import HandFrame, Image, Observation, OrcaJointPositions, Pose
 from orca.pipeline import build_pipeline
-from orca.record.codec import CODECS, codec_for
+from orca.schema.codec import CODECS, codec_for
 from orca.sources.replay import read_messages
 
 

@@ -22,7 +22,7 @@ def dataset(tmp_path_factory) -> Path:
     logging.getLogger("lerobot.utils.import_utils").setLevel(logging.ERROR)
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
-    from orca.learn.contract import CameraSpec, ObservationContract
+    from orca.schema.contract import CameraSpec, ObservationContract
 
     root = tmp_path_factory.mktemp("ds") / "orca-view"
     contract = ObservationContract(fps=10, task="hold", cameras=(CameraSpec("top", 16, 20),))

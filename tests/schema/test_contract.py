@@ -8,7 +8,7 @@ import pytest
 from orca.core.joints import JOINT_NAMES
 from orca.core.types import Image, Observation, OrcaJointPositions
 from orca.errors import ConfigError, OrcaError
-from orca.learn.contract import ObservationContract, task_fps
+from orca.schema.contract import ObservationContract, task_fps
 
 CUBE = {"name": "cube", "text": "rotate the cube", "fps": 100, "render_fps": 30, "cameras": ["top", "wrist"],
         "camera_width": 64, "camera_height": 48}  # fmt: skip
@@ -108,7 +108,24 @@ def test_task_fps_prefers_record_then_camera_rate():
 def test_contract_reads_lerobot_robot_joint_names_with_the_pos_suffix():
     """Datasets recorded by `lerobot-record --robot.type=orca_hand` name state features '<joint>.pos'."""
     from orca.core.joints import JOINT_NAMES
-    from orca.learn.contract import ObservationContract
+    from orca.schema.contract import ObservationContract
 
     feats = {"observation.state": {"dtype": "float32", "shape": [17], "names": [f"{j}.pos" for j in JOINT_NAMES]}}
     assert ObservationContract.from_features(feats, fps=30).joint_names == JOINT_NAMES
+
+
+def test_old_paths_reexport_the_schemas():
+    """The schemas moved below record/ and learn/ (orca/schema/); orca.learn.contract and orca.record.codec, and
+    orca.learn's lazy names, keep giving the same objects."""
+    import orca.learn
+    import orca.learn.contract as old_contract
+    import orca.record.codec as old_codec
+    import orca.schema.codec as codec
+    import orca.schema.contract as contract
+
+    for name in old_contract.__all__:
+        assert getattr(old_contract, name) is getattr(contract, name)
+    for name in old_codec.__all__:
+        assert getattr(old_codec, name) is getattr(codec, name)
+    assert orca.learn.ObservationContract is contract.ObservationContract
+    assert orca.learn.CameraSpec is contract.CameraSpec
