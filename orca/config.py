@@ -25,6 +25,53 @@ def group_options(group: str) -> list[str]:
     return sorted(p.stem for p in d.glob("*.yaml") if not p.stem.startswith("_")) if d.is_dir() else []
 
 
+def plugin_node(group: str, name: str) -> dict[str, Any] | None:
+    """The config node of option ``name`` of ``group`` that an installed plugin provides (an ``orca.components``
+    entry point, see :mod:`orca.plugins`), or None when none does.
+
+    A plugin ships no YAML: the node is ``type: <name>`` plus its ``Config`` class's defaults (``???`` for a field
+    with none, which ``make_component`` reports as required), so its defaults live in one place."""
+    from orca.plugins import GROUP_KINDS, PluginError, load
+
+    kind = GROUP_KINDS.get(group)
+    if kind is None:
+        return None
+    try:
+        cls = load(kind, name)
+    except PluginError as e:
+        raise ConfigError(f"{group}={name}: {e}") from None
+    if cls is None:
+        return None
+    fields = getattr(getattr(cls, "Config", None), "model_fields", None)
+    if fields is None:
+        raise ConfigError(f"{group}={name}: the plugin's {cls.__qualname__} has no pydantic Config: give it one "
+                          "(subclass orca.pipeline.component.ComponentConfig)")  # fmt: skip
+    from pydantic_core import to_jsonable_python
+
+    node: dict[str, Any] = {"type": name}
+    for key, field in fields.items():
+        node[key] = "???" if field.is_required() else to_jsonable_python(field.get_default(call_default_factory=True))
+    return node
+
+
+def _offer_plugin(group: str, name: str) -> bool:
+    """Make a plugin's option composable as ``group=name`` (Hydra's ConfigStore); False when no plugin has it."""
+    node = plugin_node(group, name)
+    if node is None:
+        return False
+    from hydra.core.config_store import ConfigStore
+
+    ConfigStore.instance().store(group=group, name=name, node=node)
+    return True
+
+
+def _plugin_names(group: str) -> list[str]:
+    from orca.plugins import GROUP_KINDS, entry_points
+
+    kind = GROUP_KINDS.get(group)
+    return sorted(entry_points(kind)) if kind else []
+
+
 def groups() -> list[str]:
     from orca.paths import conf_dir
 
@@ -89,8 +136,13 @@ def _precheck(overrides: Sequence[str]) -> None:
             raise ConfigError(f"'{ov}' is not an override: write key=value, e.g. source=synthetic")
         if key in known and value != "null" and "," not in value:
             options = group_options(key)
-            if value not in options:
-                raise ConfigError(_unknown_option(key, value, options))
+            if value not in options and not _offer_plugin(key, value):
+                raise ConfigError(_unknown_option(key, value, [*options, *_plugin_names(key)]))
+        elif key in known and "," in value:  # a sweep (-m source=a,b): Hydra names the unknown ones
+            options = group_options(key)
+            for v in value.split(","):
+                if v.strip() not in options:
+                    _offer_plugin(key, v.strip())
 
 
 def _unknown_option(group: str, value: str, options: list[str]) -> str:

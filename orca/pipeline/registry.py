@@ -5,6 +5,10 @@ convention, so adding one is one file plus one YAML: the registry first imports 
 kind's packages (fast path: ``source=webcam`` imports only ``orca.sources.webcam``), and scans every module of
 those packages only to list or to suggest.  Component modules keep heavy imports (torch, mujoco, mediapipe)
 inside functions, so a scan stays cheap.
+
+Other packages add components through the ``orca.components`` entry-point group (:mod:`orca.plugins`); a name
+that is none of orca's own modules is looked up there, so a plugin's source works as ``source=<name>`` without
+editing orca.
 """
 
 from __future__ import annotations
@@ -68,8 +72,33 @@ def _try_import(module: str) -> bool:
         return False
 
 
+def _from_plugin(k: Kind, name: str) -> bool:
+    """Register the ``orca.components`` entry point ``<kind>.<name>`` if an installed package declares one."""
+    from orca.plugins import PluginError, load
+
+    try:
+        cls = load(k.value, name)
+    except PluginError as e:
+        _IMPORT_ERRORS[f"entry point {k.value}.{name}"] = str(e)
+        return False
+    if cls is None:
+        return False
+    if _REGISTRY[k].get(name) is not cls:  # the class may have registered itself on import (``@register``)
+        if not issubclass(cls, Component):
+            _IMPORT_ERRORS[f"entry point {k.value}.{name}"] = (
+                f"{cls.__module__}.{cls.__qualname__} is not an orca component: subclass one of "
+                "orca.pipeline.component's Source, Retargeter, Sink or Recorder"
+            )
+            return False
+        register(k, name)(cls)
+    return True
+
+
 def scan(kind: Kind | str) -> dict[str, type[Component]]:
-    """Import every module of ``kind``'s packages and return the registered components by name."""
+    """Import every module of ``kind``'s packages, load its plugins' entry points, and return the registered
+    components by name."""
+    from orca.plugins import entry_points
+
     k = Kind(kind)
     if k not in _SCANNED:
         for package in PACKAGES[k]:
@@ -80,6 +109,9 @@ def scan(kind: Kind | str) -> dict[str, type[Component]]:
             for info in pkgutil.iter_modules(pkg.__path__, package + "."):
                 if not info.name.rsplit(".", 1)[-1].startswith("_"):
                     _try_import(info.name)
+        for name in entry_points(k.value):
+            if name not in _REGISTRY[k]:
+                _from_plugin(k, name)
         _SCANNED.add(k)
     return dict(_REGISTRY[k])
 
@@ -93,9 +125,14 @@ def get(kind: Kind | str, name: str) -> type[Component]:
             if _try_import(module) and name in _REGISTRY[k]:
                 break
     if name not in _REGISTRY[k]:
+        _from_plugin(k, name)
+    if name not in _REGISTRY[k]:
         known = scan(k)
         if name in known:
             return known[name]
+        plugin_error = _IMPORT_ERRORS.get(f"entry point {k.value}.{name}")
+        if plugin_error:
+            raise UnknownComponentError(f"{k.value} '{name}': {plugin_error}")
         broken = [f"{m} ({err})" for m, err in _IMPORT_ERRORS.items() if m.rsplit(".", 1)[-1] == name]
         if broken:
             raise UnknownComponentError(f"{k.value} '{name}' failed to import: {broken[0]}")
