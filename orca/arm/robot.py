@@ -177,13 +177,3 @@ def platform_mjcf_path(name: str) -> Path:
     if not path.is_file():
         raise FileNotFoundError(f"{path} is missing: regenerate the arm models with python -m orca.arm.generate")
     return path
-
-
-def platform_urdf_path(name: str) -> Path:
-    from orca.paths import models_dir
-
-    platform = get_platform(name)
-    path = models_dir() / "arms" / f"{platform.name}.urdf"
-    if not path.is_file():
-        raise FileNotFoundError(f"{path} is missing: regenerate the arm models with python -m orca.arm.generate")
-    return path

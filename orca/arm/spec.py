@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal
 
 import numpy as np
 
@@ -286,14 +285,3 @@ def openarm_spec(side: Side) -> ArmSpec:
         workspace_min=(0.05, -0.6, -0.6),
         workspace_max=(0.85, 0.6, 0.35),
     )
-
-
-ArmName = Literal["panda", "openarm"]
-
-
-def arm_spec(name: ArmName, side: Side = "right") -> ArmSpec:
-    if name == "panda":
-        return panda_spec()
-    if name == "openarm":
-        return openarm_spec(side)
-    raise ValueError(f"unknown arm '{name}': choose panda or openarm")

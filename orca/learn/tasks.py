@@ -56,17 +56,6 @@ def success_fn(task: Mapping[str, Any]) -> Callable[[Observation], bool]:
     return lambda obs: task_metrics(obs, task)["success"] > 0.5
 
 
-def with_metrics(obs: Observation, task: Mapping[str, Any]) -> Observation:
-    """``obs`` with the task metrics added to its extras (what videos, plots and reports read)."""
-    m = task_metrics(obs, task)
-    if all(k in obs.extras for k in m):
-        return obs
-    extras = {**obs.extras, **{k: np.array([v]) for k, v in m.items() if k not in obs.extras}}
-    return Observation(
-        state=obs.state, images=obs.images, task=obs.task, time=obs.time, action=obs.action, extras=extras
-    )
-
-
 class SimTaskEpisodes:
     """Seeded resets of a started ``sim`` sink from its task's Gymnasium env (see the module docstring)."""
 

@@ -102,11 +102,3 @@ def sim_tasks() -> list[TaskSpec]:
         if task.env_id and task.entry_point and task.entry_point.startswith("orca.sim."):
             out.append(task)
     return out
-
-
-def task_for_env(env_id: str) -> TaskSpec:
-    """The task that declares ``env_id``."""
-    for task in sim_tasks():
-        if task.env_id == env_id:
-            return task
-    raise ConfigError(f"no task declares env '{env_id}': add env_id to a conf/task/*.yaml")

@@ -50,20 +50,6 @@ def axis_angle(axis: Sequence[float], angle: float) -> np.ndarray:
     return t
 
 
-def matrix_to_rpy(rot: np.ndarray) -> tuple[float, float, float]:
-    """URDF roll-pitch-yaw of a 3×3 rotation (the inverse of :func:`rpy_matrix`)."""
-    r = np.asarray(rot, dtype=np.float64)
-    cp = math.hypot(r[0, 0], r[1, 0])
-    pitch = math.atan2(-r[2, 0], cp)
-    if cp > 1e-12:
-        roll = math.atan2(r[2, 1], r[2, 2])
-        yaw = math.atan2(r[1, 0], r[0, 0])
-    else:  # gimbal lock: put everything into roll
-        roll = math.atan2(-r[1, 2], r[1, 1])
-        yaw = 0.0
-    return roll, pitch, yaw
-
-
 def matrix_to_quat(rot: np.ndarray) -> tuple[float, float, float, float]:
     """Unit quaternion (w, x, y, z), MuJoCo's convention, of a 3×3 rotation (Shepperd's method, w ≥ 0)."""
     m = np.asarray(rot, dtype=np.float64)
