@@ -1,7 +1,7 @@
 # The two commands a new machine needs (see README):
 #   make demo   set up, then run the default pipeline (synthetic human hand -> retargeter -> simulated hand)
 #   make test   set up (with test-only system packages), then run the test suite
-.PHONY: demo test setup bench
+.PHONY: demo test setup bench graph
 VENV := .venv
 
 setup:
@@ -19,3 +19,7 @@ test:
 BENCH_ARGS ?=
 bench: setup
 	@PYTHON=$(VENV)/bin/python bash scripts/bench.sh $(BENCH_ARGS)
+
+# make graph: redraw the package import graph in docs/developing.md (scripts/import_graph.py; the layers are there)
+graph:
+	$(VENV)/bin/python scripts/import_graph.py --write
