@@ -22,7 +22,13 @@ from typing import Any
 
 GROUP = "orca.components"
 #: the component kind each config group's options are (``viz`` is a second recorder slot)
-GROUP_KINDS = {"source": "source", "retargeter": "retargeter", "sink": "sink", "recorder": "recorder", "viz": "recorder"}
+GROUP_KINDS = {
+    "source": "source",
+    "retargeter": "retargeter",
+    "sink": "sink",
+    "recorder": "recorder",
+    "viz": "recorder",
+}
 
 
 class PluginError(ImportError):
@@ -52,7 +58,7 @@ def load(kind: str, name: str) -> type | None:
     where = f"entry point '{ep.name} = {ep.value}' ({GROUP})"
     try:
         obj = ep.load()
-    except Exception as e:
+    except Exception as e:  # noqa: BLE001 - a plugin's import may raise anything; it becomes one line naming it
         raise PluginError(f"{where} failed to import: {type(e).__name__}: {e}") from None
     if not isinstance(obj, type):
         raise PluginError(f"{where} must name the component class ('module:Class'), not {type(obj).__name__}")

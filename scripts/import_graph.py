@@ -107,7 +107,9 @@ def imports(path: Path, known: set[str]) -> set[str]:
             names = [t.id for t in (node.targets if isinstance(node, ast.Assign) else [node.target])
                      if isinstance(t, ast.Name)]  # fmt: skip
             if "_EXPORTS" in names and isinstance(node.value, ast.Dict):
-                targets += [v.value for v in node.value.values if isinstance(v, ast.Constant) and isinstance(v.value, str)]
+                targets += [
+                    v.value for v in node.value.values if isinstance(v, ast.Constant) and isinstance(v.value, str)
+                ]
     resolved = (_resolve(t, known) for t in targets if t == "orca" or t.startswith("orca."))
     return {m for m in resolved if m is not None}
 
@@ -166,15 +168,20 @@ def render(all_edges: dict[tuple[str, str], None]) -> str:
     def label(n: tuple[str, int]) -> str:
         if n[1] != facades or n[0] == "orca":
             return n[0]
-        subs = sorted(m[len(n[0]) + 1:] or "__init__" for m in members[n])
+        subs = sorted(m[len(n[0]) + 1 :] or "__init__" for m in members[n])
         return f"{n[0]}: {', '.join(subs)}"
 
     lines = [BEGIN, "", "| layer (top first) | packages | what |", "|---|---|---|"]
     for i in reversed(range(len(LAYERS))):
         pkgs = ", ".join(f"`{label(n)}`" for n in by_layer.get(i, []))
         lines.append(f"| {i}. {LAYERS[i].name} | {pkgs} | {LAYERS[i].what} |")
-    lines += ["", "Arrows point from the importer to what it imports (imports of the base layer are not drawn).", "",
-              "```mermaid", "flowchart TB"]
+    lines += [
+        "",
+        "Arrows point from the importer to what it imports (imports of the base layer are not drawn).",
+        "",
+        "```mermaid",
+        "flowchart TB",
+    ]
     for i in reversed(range(len(LAYERS))):
         lines.append(f'  subgraph L{i}["{i}. {LAYERS[i].name}"]')
         lines += [f'    {_node_id(n)}["{label(n)}"]' for n in by_layer.get(i, [])]

@@ -93,7 +93,9 @@ def test_registry_finds_a_plugin_source(plugin_path):
 
 
 def test_a_broken_entry_point_is_one_line_naming_it(plugin_path):
-    with pytest.raises(registry.UnknownComponentError, match=r"test_missing.*orca_test_ramp_gone:Nothing.*failed to import"):
+    with pytest.raises(
+        registry.UnknownComponentError, match=r"test_missing.*orca_test_ramp_gone:Nothing.*failed to import"
+    ):
         registry.get("source", "test_missing")
     with pytest.raises(registry.UnknownComponentError, match="NotAComponent is not an orca component"):
         registry.get("source", "test_not_component")
@@ -116,10 +118,10 @@ def test_orca_run_runs_a_plugin_source(plugin_path):
     """`orca run source=<plugin>` in a fresh process: entry point → registry → pipeline → the mock hand."""
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(plugin_path), *sys.path])}
     r = subprocess.run([sys.executable, "-m", "orca.cli", "run", "source=test_ramp", "source.ticks=5", "sink=mock",
-                        "pipeline.duration_s=5"], capture_output=True, text=True, timeout=120, env=env)  # fmt: skip
+                        "pipeline.duration_s=5"], capture_output=True, text=True, timeout=120, env=env, check=False)  # fmt: skip
     out = r.stdout + r.stderr
     assert r.returncode == 0, out
     assert "commands=5" in out and "source 'test_ramp' finished" in out, out
     r = subprocess.run([sys.executable, "-m", "orca.cli", "run", "source=test_missing", "sink=mock"],
-                       capture_output=True, text=True, timeout=120, env=env)  # fmt: skip
+                       capture_output=True, text=True, timeout=120, env=env, check=False)  # fmt: skip
     assert r.returncode == 2 and "orca_test_ramp_gone" in r.stderr and "Traceback" not in r.stderr

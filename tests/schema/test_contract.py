@@ -120,8 +120,7 @@ def test_old_paths_reexport_the_schemas():
     import orca.learn
     import orca.learn.contract as old_contract
     import orca.record.codec as old_codec
-    import orca.schema.codec as codec
-    import orca.schema.contract as contract
+    from orca.schema import codec, contract
 
     for name in old_contract.__all__:
         assert getattr(old_contract, name) is getattr(contract, name)
