@@ -92,17 +92,21 @@ def _resolve(target: str, known: set[str]) -> str | None:
     return target or None
 
 
-def imports(path: Path, known: set[str]) -> set[str]:
-    """The orca modules ``path`` imports, anywhere in it."""
+def imports(path: Path, known: set[str], module: str | None = None) -> set[str]:
+    """The orca modules ``path`` (the module ``module``, by default the one at that path) imports, anywhere in it."""
     tree = ast.parse(path.read_text(), filename=str(path))
     targets: list[str] = []
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             targets += [a.name for a in node.names]
-        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:  # ``from .x import y`` inside orca/a/b.py (or orca/a/__init__.py) is orca.a.x
+                package = (module or module_name(path)).split(".")
+                package = package if path.name == "__init__.py" else package[:-1]
+                base = ".".join(package[: len(package) - node.level + 1] + ([base] if base else []))
             # ``from orca.teleop import link`` imports the module orca.teleop.link; ``from orca.x import f``, orca.x
-            targets += [f"{node.module}.{a.name}" if f"{node.module}.{a.name}" in known else node.module
-                        for a in node.names]  # fmt: skip
+            targets += [f"{base}.{a.name}" if f"{base}.{a.name}" in known else base for a in node.names]
         elif isinstance(node, ast.Assign | ast.AnnAssign):  # a lazy-name table: {"Name": "orca.module"}
             names = [t.id for t in (node.targets if isinstance(node, ast.Assign) else [node.target])
                      if isinstance(t, ast.Name)]  # fmt: skip

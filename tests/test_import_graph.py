@@ -47,6 +47,10 @@ def test_an_up_edge_is_caught(graph, tmp_path):
     fake = tmp_path / "fake.py"
     fake.write_text("def f():\n    from orca.api.teleop import run\n")
     assert graph.imports(fake, set(graph.modules())) == {"orca.api.teleop"}
+    # a relative import counts too (``from ..api import teleop`` inside orca/teleop/)
+    rel = tmp_path / "probe.py"
+    rel.write_text("from ..api import teleop\nfrom . import link\n")
+    assert graph.imports(rel, set(graph.modules()), "orca.teleop.probe") == {"orca.api.teleop", "orca.teleop.link"}
     assert graph.up_edges([("orca.teleop.link", "orca.api.teleop")])
 
 
