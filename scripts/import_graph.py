@@ -52,7 +52,7 @@ LAYERS: tuple[Layer, ...] = (
     Layer("runner", "run a composed config; list the components", ("orca.runner", "orca.catalog")),
     Layer("api", "the Python calls a script makes (teleop, publishers)", ("orca.api",)),
     Layer("cli", "the typer app and its command plugins", ("orca.cli", "orca.commands")),
-    Layer("facades", "public names at their short or old paths, re-exported lazily",
+    Layer("facades", "public names at their short or old paths, re-exported",
           ("=orca", "=orca.teleop", "orca.teleop.api", "orca.teleop.sources", "orca.teleop.publisher")),
 )  # fmt: skip
 # ("=name": that module only, not what is under it: ``orca/__init__.py`` is a facade, ``orca.core`` is not)
@@ -81,7 +81,7 @@ def layer_of(module: str) -> int:
             if hit and length > best_len:
                 best, best_len = i, length
     if best < 0:
-        raise SystemExit(f"{module} is in no layer: add it (or its package) to LAYERS in scripts/import_graph.py")
+        raise LookupError(f"{module} is in no layer: add it (or its package) to LAYERS in scripts/import_graph.py")
     return best
 
 
@@ -211,7 +211,7 @@ def render(all_edges: dict[tuple[str, str], None]) -> str:
 
 def doc_with(section: str, text: str) -> str:
     if BEGIN not in text or END not in text:
-        raise SystemExit(f"{DOC} has no generated graph section: put the two marker lines {BEGIN!r} and {END!r} "
+        raise LookupError(f"{DOC} has no generated graph section: put the two marker lines {BEGIN!r} and {END!r} "
                          "where it goes")  # fmt: skip
     head, _, rest = text.partition(BEGIN)
     _, _, tail = rest.partition(END)
@@ -223,11 +223,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--write", action="store_true", help="regenerate the graph section of docs/developing.md")
     ap.add_argument("--check", action="store_true", help="exit 1 on an up-edge or a stale docs/developing.md")
     args = ap.parse_args(argv)
-    all_edges = edges()
-    section = render(all_edges)
-    text = DOC.read_text()
+    try:
+        all_edges = edges()
+        section = render(all_edges)
+        text = DOC.read_text()
+        updated = doc_with(section, text)
+    except LookupError as e:
+        print(f"import_graph: {e}", file=sys.stderr)
+        return 2
     if args.write:
-        DOC.write_text(doc_with(section, text))
+        DOC.write_text(updated)
         print(f"wrote the import graph into {DOC.relative_to(REPO)}")
     else:
         print(section)
@@ -236,7 +241,7 @@ def main(argv: list[str] | None = None) -> int:
         if ups:
             print(f"{len(ups)} imports point up (see above)", file=sys.stderr)
             return 1
-        if doc_with(section, text) != text:
+        if updated != text:
             print(f"{DOC.relative_to(REPO)} is stale: run python scripts/import_graph.py --write", file=sys.stderr)
             return 1
     return 0
