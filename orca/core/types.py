@@ -363,7 +363,8 @@ class Observation:
 
     ``state`` is the measured joint positions; ``action`` the command that was sent this tick (if any), so a
     recorder can store (observation, action) pairs from one value.  ``extras`` carries named float vectors that
-    some sinks know (velocities, object pose in simulation).
+    some sinks know (velocities, object pose in simulation).  ``tactile`` is the fingertip forces where the hand
+    (or the simulation) has touch sensors and the sink reads them, else None.
     """
 
     state: OrcaJointPositions
@@ -372,10 +373,13 @@ class Observation:
     time: float = 0.0
     action: OrcaJointPositions | None = None
     extras: Mapping[str, np.ndarray] = field(default_factory=dict)
+    tactile: Tactile | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.state, OrcaJointPositions):
             raise ValueError("Observation.state must be an OrcaJointPositions")
+        if self.tactile is not None and not isinstance(self.tactile, Tactile):
+            raise ValueError("Observation.tactile must be an orca.core.types.Tactile or None")
         for name, img in self.images.items():
             if not isinstance(img, Image):
                 raise ValueError(f"Observation.images['{name}'] must be an Image")
@@ -387,3 +391,101 @@ class Observation:
             extras[k] = _frozen(arr)
         object.__setattr__(self, "images", dict(self.images))
         object.__setattr__(self, "extras", extras)
+
+
+#: Force axes of each fingertip reading: fx, fy tangential (shear), fz normal to the pad (N).
+TACTILE_AXES: tuple[str, ...] = ("fx", "fy", "fz")
+
+
+@dataclass(frozen=True, slots=True)
+class Tactile:
+    """Fingertip contact forces at one instant: the resultant ``[fx, fy, fz]`` (N) on each finger's pad.
+
+    ``forces`` is ``(5, 3)``, rows in :data:`~orca.core.joints.FINGERS` order (thumb to pinky), axes
+    :data:`TACTILE_AXES` in the sensor's pad frame (fz along the outward pad normal, pressing is positive).  A
+    finger without a sensor (unplugged, or a hand model without one) is a row of NaN, never zeros, so "no contact"
+    and "no sensor" stay apart; every other value must be finite and fz non-negative.  ``taxels`` optionally holds
+    each finger's per-taxel ``(n, 3)`` forces (N, each in its taxel's own axes).  ``saturated`` names fingers whose
+    fz reached the sensor's ceiling (25.5 N on the real pads): their force is at least that.  ``time`` is the
+    receive time (``time.monotonic()``), ``seq`` counts frames since the stream started.
+    """
+
+    forces: np.ndarray
+    taxels: Mapping[str, np.ndarray] = field(default_factory=dict)
+    time: float = 0.0
+    seq: int = 0
+    saturated: frozenset[str] = frozenset()
+    source: str = ""
+
+    def __post_init__(self) -> None:
+        from orca.core.joints import FINGERS
+
+        f = np.asarray(self.forces, dtype=np.float64)
+        if f.shape != (len(FINGERS), 3):
+            raise ValueError(f"Tactile.forces must be (5, 3) [fx, fy, fz] per finger (thumb..pinky), got {f.shape}")
+        absent = np.isnan(f).all(axis=1)
+        bad = ~absent & ~np.isfinite(f).all(axis=1)
+        if bad.any():
+            raise ValueError(
+                f"Tactile.forces of {', '.join(FINGERS[i] for i in np.flatnonzero(bad))} hold NaN or inf: a finger is "
+                "either all NaN (no sensor) or finite"
+            )
+        neg = ~absent & (f[:, 2] < -1e-9)
+        if neg.any():
+            raise ValueError(
+                f"Tactile fz of {', '.join(FINGERS[i] for i in np.flatnonzero(neg))} is negative: fz is the normal "
+                "force pressing on the pad (N, >= 0); clamp zeroed readings at 0"
+            )
+        taxels = {}
+        for name, t in self.taxels.items():
+            if name not in FINGERS:
+                raise ValueError(f"Tactile.taxels has unknown finger '{name}': use {', '.join(FINGERS)}")
+            arr = np.asarray(t, dtype=np.float64)
+            if arr.ndim != 2 or arr.shape[1] != 3 or not np.isfinite(arr).all():
+                raise ValueError(f"Tactile.taxels['{name}'] must be a finite (n, 3) array of forces in N")
+            taxels[name] = _frozen(arr)
+        unknown = set(self.saturated) - set(FINGERS)
+        if unknown:
+            raise ValueError(f"Tactile.saturated names unknown fingers {sorted(unknown)}")
+        if not math.isfinite(self.time):
+            raise ValueError("Tactile.time must be a finite number of seconds")
+        object.__setattr__(self, "forces", _frozen(f))
+        object.__setattr__(self, "taxels", taxels)
+        object.__setattr__(self, "saturated", frozenset(self.saturated))
+
+    @classmethod
+    def from_dict(cls, forces: Mapping[str, Sequence[float]], **kw: object) -> Tactile:
+        """From ``{finger: [fx, fy, fz]}``; fingers left out are absent (NaN)."""
+        from orca.core.joints import FINGERS
+
+        arr = np.full((len(FINGERS), 3), np.nan)
+        for name, v in forces.items():
+            if name not in FINGERS:
+                raise ValueError(f"unknown finger '{name}': use {', '.join(FINGERS)}")
+            arr[FINGERS.index(name)] = np.asarray(v, dtype=np.float64)
+        return cls(arr, **kw)  # type: ignore[arg-type]
+
+    @property
+    def present(self) -> np.ndarray:
+        """(5,) bool: which fingers have a sensor reading."""
+        return ~np.isnan(self.forces).all(axis=1)
+
+    @property
+    def normal(self) -> np.ndarray:
+        """(5,) normal force fz per finger (N; NaN where absent)."""
+        return self.forces[:, 2]
+
+    def as_dict(self) -> dict[str, np.ndarray]:
+        from orca.core.joints import FINGERS
+
+        return {f: self.forces[i] for i, f in enumerate(FINGERS) if self.present[i]}
+
+    def as_vector(self) -> np.ndarray:
+        """(15,) float32 ``[thumb fx, fy, fz, index fx, ...]`` for datasets and policies; absent fingers read 0."""
+        return np.nan_to_num(self.forces, nan=0.0).reshape(-1).astype(np.float32)
+
+
+#: names of :meth:`Tactile.as_vector`'s 15 values (``thumb.fx`` ... ``pinky.fz``)
+TACTILE_NAMES: tuple[str, ...] = tuple(
+    f"{finger}.{axis}" for finger in ("thumb", "index", "middle", "ring", "pinky") for axis in TACTILE_AXES
+)
