@@ -24,6 +24,9 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Emulate the hand's motors, e.g. `orca emulate hand=feetech`; prints the port to connect to.
 
+        `variant=touch|joint|full` adds the sensing board (fingertip sensors, joint encoders, both) on a second
+        port, printed on the second line.
+
         Faults for trying the safety code from the shell: `--drop 0.05 --corrupt 0.02 --overheat 9@75
         --overload 7 --unplug-after 30`."""
         import sys
@@ -40,7 +43,13 @@ def register(app: typer.Typer) -> None:
                 hot[int(motor)] = float(celsius)
             except ValueError:
                 raise OrcaError(f"--overheat {spec!r}: write ID@CELSIUS, e.g. --overheat 9@75") from None
-        model = hand_model(list(ctx.args))
+        args = list(ctx.args)
+        variants = [a.partition("=")[2] for a in args if a.startswith("variant=")]
+        args = [a for a in args if not a.startswith("variant=")]
+        variant = variants[-1] if variants else "none"
+        if variant not in ("none", "touch", "joint", "full"):
+            raise OrcaError(f"variant={variant!r}: use variant=touch, variant=joint or variant=full (or leave it out)")
+        model = hand_model(args)
         for i in [*hot, *overload]:
             if i not in model.motor_ids:
                 raise OrcaError(f"motor {i} is not on this hand (ids {min(model.motor_ids)}..{max(model.motor_ids)})")
@@ -55,6 +64,16 @@ def register(app: typer.Typer) -> None:
             emu.inject_overload(i)
         with emu:
             print(emu.port, flush=True)
+            board = None
+            if variant != "none":
+                from orca.hardware.emulator.sensing import attach_sensing
+
+                board = attach_sensing(emu, model, variant, seed=seed)
+                print(board.port, flush=True)
+                print(
+                    f"emulating the {variant} sensing board at {board.baudrate} baud on {board.port} (provisioned "
+                    f"CFG={board.info().config})", file=sys.stderr, flush=True,
+                )  # fmt: skip
             print(
                 f"emulating {len(emu.motors)} {model.family} motors ({model.name}) at {baudrate or model.baudrate} "
                 f"baud on {emu.port}; try `orca doctor --port {emu.port} hand={model.family}`; Ctrl-C stops",
@@ -74,6 +93,8 @@ def register(app: typer.Typer) -> None:
                             end = time.monotonic() + 1.0
             except KeyboardInterrupt:
                 pass
+            if board is not None:
+                board.stop()
             if stats:
                 import json
 
