@@ -23,7 +23,7 @@ _EXPORTS: dict[str, str] = {
     "BaseHand": "orca.core.hand",
     "MockOrcaHand": "orca.hands.mock",
     "OrcaHand": "orca.hardware.hand",
-    "OrcaHandTouch": "orca.hardware.hand",
+    "OrcaHandTouch": "orca.hardware.touch_hand",
     "JOINT_NAMES": "orca.core.joints",
 }
 

@@ -646,26 +646,12 @@ class OrcaHand(BaseHand):
         return out
 
 
-class OrcaHandTouch(OrcaHand):
-    """An Orcahand with fingertip tactile sensors.
 
-    Motor control is exactly :class:`OrcaHand`'s.  The tactile link (Paxini boards, 921600 baud) is not driven by
-    this release: its framing is not public enough to implement byte-exact, and a guessed protocol would fail on a
-    real board.  The tactile calls therefore raise a clear error instead of returning made-up numbers.
-    """
+def __getattr__(name: str) -> Any:
+    """``OrcaHandTouch`` lives in :mod:`orca.hardware.touch_hand` (it needs the sensing drivers); importing it from
+    here keeps working."""
+    if name == "OrcaHandTouch":
+        from orca.hardware.touch_hand import OrcaHandTouch
 
-    def __init__(self, *args: Any, sensor_port: str = "auto", **kwargs: Any) -> None:
-        super().__init__(*args, **kwargs)
-        self.sensor_port = sensor_port
-
-    def _no_tactile(self) -> OrcaError:
-        return OrcaError(
-            "tactile sensing is not supported by this orca release (the Paxini link is not implemented): use "
-            "OrcaHand for motor control, or orca_core's OrcaHandTouch for the sensors"
-        )
-
-    def get_tactile_forces(self) -> dict[str, np.ndarray]:
-        raise self._no_tactile()
-
-    def get_tactile_taxels(self) -> dict[str, np.ndarray]:
-        raise self._no_tactile()
+        return OrcaHandTouch
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -9,8 +9,10 @@ physics, so they mean something:
   see: reversing the motor moves the joint only after the slack is taken up), and stays inside the joint's ROM;
   the encoders read that angle, counted from a magnet zero that is random per joint (seeded), with the side's
   polarity;
-* a finger whose flexion motors push past their flexion stop (ROM upper) presses its pad: the tendon stretch, as
-  holding current, becomes a normal force on that fingertip; :meth:`SensingBoard.press` adds an external contact.
+* an object in a finger's way (:meth:`SensingBoard.block`: the finger's flexion stops at the given joint angles)
+  is a stop for its motors, so they stall against it, and the tendon stretch past it (the holding current) is the
+  normal force on that fingertip; :meth:`SensingBoard.press` adds an external contact.  A finger resting on its
+  own mechanical stops touches nothing and reads no force.
 
 Like the motor bus, the board stays silent at a baud rate other than its own (921600 for the touch variant's
 tactile adapter, 2 Mbaud for the controller board's sensing link); the identity line is answered at any rate
@@ -78,6 +80,12 @@ class SensingBoard:
         self.rom_lo, self.rom_hi = np.asarray(model.lower, float), np.asarray(model.upper, float)
         self.inverted = np.array(model.motor_inverted, dtype=bool)
         self._motor = [motors.motor(i) for i in model.motor_ids]
+        self._lo = np.array([m.p.stop_lo for m in self._motor])
+        self._hi = np.array([m.p.stop_hi for m in self._motor])
+        #: joint -> the motor angle of the object blocking its flexion (None: nothing in the way)
+        self.blocked: dict[str, float] = {}
+        #: the joint-side ceiling an object sets (rad, ROM upper where nothing is in the way)
+        self._flex_limit = self.rom_hi.copy()
         self.q = self._motor_side_angles().clip(self.rom_lo, self.rom_hi)
         self.connected: set[str] = set(FINGERS) if self.has_tactile else set()
         self.external: dict[str, np.ndarray] = {}
@@ -98,20 +106,49 @@ class SensingBoard:
     def _motor_side_angles(self) -> np.ndarray:
         """Where each joint would be if the tendon had no slack (unclipped: tendon stretch passes the stop)."""
         theta = np.array([m.theta for m in self._motor])
-        lo = np.array([m.p.stop_lo for m in self._motor])
-        hi = np.array([m.p.stop_hi for m in self._motor])
-        frac = (theta - lo) / (hi - lo)
+        frac = (theta - self._lo) / (self._hi - self._lo)
         span = self.rom_hi - self.rom_lo
         return np.where(self.inverted, self.rom_hi - frac * span, self.rom_lo + frac * span)
 
-    def _flex_stretch_ma(self) -> np.ndarray:
-        """Per joint: the holding current of the tendon stretched past the flexion stop (mA, 0 elsewhere)."""
-        theta = np.array([m.theta for m in self._motor])
-        lo = np.array([m.p.stop_lo for m in self._motor])
-        hi = np.array([m.p.stop_hi for m in self._motor])
-        k = np.array([m.p.stiffness_ma_per_rad for m in self._motor])
-        stretch = np.where(self.inverted, lo - theta, theta - hi)
-        return np.maximum(stretch, 0.0) * k
+    def _motor_angle(self, joint: str, q: float) -> float:
+        i = JOINT_INDEX[joint]
+        span = self.rom_hi[i] - self.rom_lo[i]
+        frac = (self.rom_hi[i] - q) / span if self.inverted[i] else (q - self.rom_lo[i]) / span
+        return float(self._lo[i] + frac * (self._hi[i] - self._lo[i]))
+
+    def _contact_ma(self) -> np.ndarray:
+        """Per joint: the holding current of the tendon stretched past an object in its way (mA, 0 elsewhere)."""
+        out = np.zeros(len(JOINT_NAMES))
+        for j, at in self.blocked.items():
+            m = self._motor[JOINT_INDEX[j]]
+            stretch = (at - m.theta) if self.inverted[JOINT_INDEX[j]] else (m.theta - at)
+            out[JOINT_INDEX[j]] = max(stretch, 0.0) * m.p.stiffness_ma_per_rad
+        return out
+
+    def block(self, finger: str, angles: dict[str, float] | float) -> None:
+        """Put an object in ``finger``'s way: its flexion joints stop at ``angles`` (rad; one value for all)."""
+        joints = FLEX_JOINTS[finger]
+        want = {j: float(angles) for j in joints} if np.isscalar(angles) else dict(angles)  # type: ignore[arg-type]
+        with self.motors_emu._lock:
+            for j, q in want.items():
+                i = JOINT_INDEX[j]
+                at = self._motor_angle(j, float(np.clip(q, self.rom_lo[i], self.rom_hi[i])))
+                m = self._motor[i]
+                if self.inverted[i]:
+                    m.p.stop_lo = at
+                else:
+                    m.p.stop_hi = at
+                self.blocked[j] = at
+                self._flex_limit[i] = float(np.clip(q, self.rom_lo[i], self.rom_hi[i]))
+
+    def unblock(self, finger: str | None = None) -> None:
+        with self.motors_emu._lock:
+            for j in list(self.blocked):
+                if finger is None or j in FLEX_JOINTS[finger]:
+                    i = JOINT_INDEX[j]
+                    self._motor[i].p.stop_lo, self._motor[i].p.stop_hi = float(self._lo[i]), float(self._hi[i])
+                    del self.blocked[j]
+                    self._flex_limit[i] = self.rom_hi[i]
 
     def step(self) -> None:
         """Advance the joints through the slack (called before every frame)."""
@@ -119,7 +156,8 @@ class SensingBoard:
             self.motors_emu._advance_physics()
             qm = self._motor_side_angles()
         s = self.slack_rad
-        self.q = np.clip(np.clip(self.q, qm - s, qm + s), self.rom_lo, self.rom_hi)
+        # the tendon stretches past an object, the joint does not
+        self.q = np.clip(np.clip(self.q, qm - s, qm + s), self.rom_lo, self._flex_limit)
 
     def joint_angles(self) -> np.ndarray:
         """The true joint angles (rad, JOINT_NAMES order): what a perfect encoder would read."""
@@ -128,9 +166,9 @@ class SensingBoard:
             return self.q.copy()
 
     def fingertip_forces(self) -> dict[str, np.ndarray]:
-        """The contact force on each connected pad (N): flexion pressed past its stop plus external presses."""
+        """The contact force on each connected pad (N): flexion pressed into an object plus external presses."""
         with self.motors_emu._lock:
-            ma = self._flex_stretch_ma()
+            ma = self._contact_ma()
         out = {}
         for f in FINGERS:
             if f not in self.connected:
