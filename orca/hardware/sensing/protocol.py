@@ -19,6 +19,7 @@ resultant occupies 6 bytes (each axis a low data byte and a sign-extension byte)
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cache
 
 import numpy as np
 
@@ -366,13 +367,18 @@ def distal_module(slot: int) -> int:
 
 
 # --- encoder frames ----------------------------------------------------------------------------------------
-def _parity_bit(angle14: np.ndarray) -> np.ndarray:
-    """Bit 15 that makes the 16-bit word's popcount even."""
-    x = angle14.astype(np.uint32)
+@cache
+def _parity_table() -> np.ndarray:
+    """Bit 15 that makes a 16-bit word's popcount even, for every 15-bit value (built once, 64 KiB)."""
+    x = np.arange(1 << 15, dtype=np.uint32)
     ones = np.zeros_like(x)
     for k in range(15):
         ones += (x >> k) & 1
     return (ones & 1).astype(np.uint16)
+
+
+def _parity_bit(low15: np.ndarray) -> np.ndarray:
+    return _parity_table()[np.asarray(low15, dtype=np.int64) & 0x7FFF]
 
 
 def encode_encoder_frame(counts: np.ndarray, angle_error: np.ndarray | None = None, error: int = 0) -> bytes:
