@@ -13,6 +13,9 @@ def register(app: typer.Typer) -> None:
         baudrate: int = typer.Option(None, help="expected baud rate (default: the hand model's)"),
         calibration: str = typer.Option(None, help="calibration file to check (default ~/.orca/calibration/...)"),
         fix_return_delay: bool = typer.Option(False, help="set Return_Delay_Time to 0 on motors with torque off"),
+        sensor_port: str = typer.Option(
+            "auto", help="sensing board port of a touch/joint/full hand (auto = ask every other port; none = skip)"
+        ),
     ) -> None:
         """Diagnose the hand, e.g. `orca doctor hand=feetech`; exit code 1 when something is wrong."""
         from orca.commands._hardware import echo, hand_model
@@ -21,6 +24,13 @@ def register(app: typer.Typer) -> None:
         model = hand_model(list(ctx.args))
         rep = diagnose(model, port=port, baudrate=baudrate, calibration_path=calibration,
                        fix_return_delay=fix_return_delay)  # fmt: skip
+        if sensor_port != "none":
+            from orca.hardware.detect import list_ports
+            from orca.hardware.sensing.doctor import check_sensing
+
+            candidates = [p.device for p in list_ports() if p.device != rep.port] if sensor_port == "auto" else [sensor_port]
+            for level, message in check_sensing(candidates)[1]:
+                rep.add(level, message)
         echo(render(rep))
         if rep.errors:
             raise typer.Exit(1)
