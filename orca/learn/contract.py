@@ -20,12 +20,14 @@ from typing import Any
 import numpy as np
 
 from orca.core.joints import JOINT_NAMES, NUM_JOINTS
-from orca.core.types import Image, Observation, OrcaJointPositions
+from orca.core.types import TACTILE_NAMES, Image, Observation, OrcaJointPositions
 from orca.errors import ConfigError, OrcaError
 
 STATE_KEY = "observation.state"
 ACTION_KEY = "action"
 IMAGE_PREFIX = "observation.images."
+#: fingertip forces (N), 15 values: [fx, fy, fz] per finger thumb..pinky (absent fingers 0), when declared
+TACTILE_KEY = "observation.tactile"
 #: LeRobot ``robot_type`` written into datasets recorded by orca.
 ROBOT_TYPE = "orca_hand"
 DEFAULT_FPS = 30
@@ -54,6 +56,8 @@ class ObservationContract:
     joint_names: tuple[str, ...] = JOINT_NAMES
     robot_type: str = ROBOT_TYPE
     extras: Mapping[str, Any] = field(default_factory=dict)
+    #: whether frames carry ``observation.tactile`` (the task's ``tactile: true``; the sink must provide it)
+    tactile: bool = False
 
     # --- construction --------------------------------------------------------------------------------------
     @classmethod
@@ -64,6 +68,7 @@ class ObservationContract:
         fps: int | None = None,
         cameras: Sequence[str] | None = None,
         text: str | None = None,
+        tactile: bool | None = None,
     ) -> ObservationContract:
         """The contract of a task config (``conf/task/<name>.yaml``): its fps, cameras and task text.
 
@@ -86,7 +91,8 @@ class ObservationContract:
                 )
             specs = tuple(known[c] for c in cameras)
         words = text if text is not None else task.get("text", task.get("task", ""))
-        return cls(fps=rate, task=str(words or ""), cameras=specs)
+        touch = bool(task.get("tactile", False)) if tactile is None else bool(tactile)
+        return cls(fps=rate, task=str(words or ""), cameras=specs, tactile=touch)
 
     @classmethod
     def from_features(cls, features: Mapping[str, Mapping[str, Any]], fps: int, task: str = "") -> ObservationContract:
@@ -107,7 +113,8 @@ class ObservationContract:
             names = tuple(next(iter(names.values())))
         # lerobot robots name motor features '<joint>.pos' (the plugin's lerobot-record datasets): the joint is the stem
         names = tuple(str(n)[: -len(".pos")] if str(n).endswith(".pos") else str(n) for n in names)
-        return cls(fps=int(fps), task=task, cameras=tuple(cams), joint_names=tuple(names))
+        return cls(fps=int(fps), task=task, cameras=tuple(cams), joint_names=tuple(names),
+                   tactile=TACTILE_KEY in features)  # fmt: skip
 
     # --- LeRobot schema ------------------------------------------------------------------------------------
     def features(self, *, video: bool = True) -> dict[str, dict[str, Any]]:
@@ -123,6 +130,8 @@ class ObservationContract:
                 "shape": (cam.height, cam.width, 3),
                 "names": ["height", "width", "channels"],
             }
+        if self.tactile:
+            feats[TACTILE_KEY] = {"dtype": "float32", "shape": (len(TACTILE_NAMES),), "names": list(TACTILE_NAMES)}
         return feats
 
     @property
@@ -149,6 +158,15 @@ class ObservationContract:
         missing = np.isnan(arr)
         arr[missing] = state[missing]
         return arr.astype(np.float32)
+
+    def tactile_array(self, obs: Observation) -> np.ndarray:
+        """(15,) float32 fingertip forces (N) of a contract that declares tactile."""
+        if obs.tactile is None:
+            raise OrcaError(
+                "the task declares tactile (observation.tactile) but the sink provides no fingertip forces: use a "
+                "touch/full hand (sink=real_touch) or sink.tactile=true in simulation, or drop task.tactile"
+            )
+        return obs.tactile.as_vector()
 
     def images(self, obs: Observation, streams: Mapping[str, Image] | None = None) -> dict[str, np.ndarray]:
         """``{observation.images.<cam>: HxWx3 uint8}`` from the observation's images (or separate Image streams).
@@ -187,6 +205,8 @@ class ObservationContract:
         state = self.state_array(obs)
         frame: dict[str, Any] = {STATE_KEY: state, ACTION_KEY: self.action_array(action, state)}
         frame.update(self.images(obs, streams))
+        if self.tactile:
+            frame[TACTILE_KEY] = self.tactile_array(obs)
         frame["task"] = obs.task or self.task
         return frame
 
@@ -194,6 +214,8 @@ class ObservationContract:
         """The raw (unbatched, numpy) policy input for ``obs``: the frame without the action and the task."""
         inputs: dict[str, np.ndarray] = {STATE_KEY: self.state_array(obs)}
         inputs.update({k: v.copy() for k, v in self.images(obs, streams).items()})
+        if self.tactile:
+            inputs[TACTILE_KEY] = self.tactile_array(obs)
         return inputs
 
     def joints_from_action(self, values: Any, model: object | None = None) -> OrcaJointPositions:
@@ -216,6 +238,11 @@ class ObservationContract:
             raise OrcaError(
                 "the policy was trained with joints in another order or set than this hand's: record with orca "
                 "(canonical JOINT_NAMES order) or retrain"
+            )
+        if other.tactile and not self.tactile:
+            raise OrcaError(
+                "the policy was trained with fingertip forces (observation.tactile) but this run provides none: set "
+                "task.tactile=true with a touch sink (sink=real_touch, or sink.tactile=true in simulation)"
             )
         mine = {c.name: c for c in self.cameras}
         for cam in other.cameras:

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from orca.core.joints import JOINT_NAMES
-from orca.core.types import HandFrame, Image, Observation, OrcaJointPositions, Pose
+from orca.core.types import TACTILE_AXES, HandFrame, Image, Observation, OrcaJointPositions, Pose, Tactile
 
 _NUM = {"type": "number"}
 _VEC3 = {"type": "object", "properties": {"x": _NUM, "y": _NUM, "z": _NUM}}
@@ -137,6 +137,41 @@ def _image_from(d: dict[str, Any]) -> Image:
     return Image(camera=d["frame_id"], pixels=px, time=d["timestamp"]["sec"] + d["timestamp"]["nsec"] * 1e-9)
 
 
+_TACTILE = {
+    "type": "object",
+    "title": "orca.Tactile",
+    "description": "Fingertip forces (N) in each pad's frame: fx, fy shear, fz normal; only fingers with a sensor",
+    "properties": {
+        "timestamp": _TIME,
+        "fingers": {
+            "type": "array",
+            "items": {"type": "object", "properties": {"finger": {"type": "string"}, "fx": _NUM, "fy": _NUM, "fz": _NUM}},
+        },
+        "saturated": {"type": "array", "items": {"type": "string"}},
+        "seq": {"type": "integer"},
+        "time": _NUM,
+        "source": {"type": "string"},
+    },
+}
+
+
+def _tactile_to(v: Tactile, t: float) -> dict[str, Any]:
+    return {
+        "timestamp": _stamp(t),
+        "fingers": [{"finger": f, **{a: float(x) for a, x in zip(TACTILE_AXES, row, strict=True)}}
+                    for f, row in v.as_dict().items()],  # fmt: skip
+        "saturated": sorted(v.saturated), "seq": v.seq, "time": v.time, "source": v.source,
+    }  # fmt: skip
+
+
+def _tactile_from(d: dict[str, Any]) -> Tactile:
+    return Tactile.from_dict(
+        {e["finger"]: [e[a] for a in TACTILE_AXES] for e in d["fingers"]},
+        saturated=frozenset(d.get("saturated", ())), seq=int(d.get("seq", 0)), time=float(d.get("time", 0.0)),
+        source=d.get("source", ""),
+    )  # fmt: skip
+
+
 _OBS = {
     "type": "object",
     "title": "orca.Observation",
@@ -148,6 +183,7 @@ _OBS = {
         "task": {"type": "string"},
         "extras": {"type": "object"},
         "cameras": {"type": "array", "items": {"type": "string"}},
+        "tactile": {"anyOf": [_TACTILE, {"type": "null"}]},
     },
 }
 
@@ -160,6 +196,7 @@ def _obs_to(v: Observation, t: float) -> dict[str, Any]:
         "task": v.task,
         "extras": {k: np.asarray(a).tolist() for k, a in v.extras.items()},
         "cameras": sorted(v.images),
+        "tactile": _tactile_to(v.tactile, t) if v.tactile is not None else None,
     }
 
 
@@ -170,6 +207,7 @@ def _obs_from(d: dict[str, Any]) -> Observation:
         task=d.get("task", ""),
         time=d["timestamp"]["sec"] + d["timestamp"]["nsec"] * 1e-9,
         extras={k: np.asarray(a) for k, a in d.get("extras", {}).items()},
+        tactile=_tactile_from(d["tactile"]) if d.get("tactile") else None,
     )
 
 
@@ -193,6 +231,7 @@ CODECS: tuple[Codec, ...] = (
     Codec(HandFrame, "orca.HandFrame", _HAND, _hand_to, _hand_from),
     Codec(Image, "foxglove.RawImage", _IMAGE, _image_to, _image_from),
     Codec(Observation, "orca.Observation", _OBS, _obs_to, _obs_from),
+    Codec(Tactile, "orca.Tactile", _TACTILE, _tactile_to, _tactile_from),
 )
 BY_TYPE: dict[type, Codec] = {c.type: c for c in CODECS}
 BY_SCHEMA: dict[str, Codec] = {c.schema_name: c for c in CODECS}

@@ -45,6 +45,9 @@ class LeRobotRecorderConfig(ComponentConfig):
     fps: int | None = Field(None, gt=0, description="frames per second; None = the task's fps (30)")
     cameras: list[str] | None = Field(None, description="cameras to store; None = every camera of the task")
     task_text: str | None = Field(None, description="task text stored with every frame; None = task.text")
+    tactile: bool | None = Field(
+        None, description="store fingertip forces as observation.tactile (15 N values); None = the task's 'tactile'"
+    )
     num_episodes: int = Field(10, ge=1, description="stop after this many saved episodes")
     episode_time_s: float = Field(30.0, gt=0, description="longest episode (s); saved when reached")
     reset_time_s: float = Field(0.0, ge=0, description="pause between episodes (s) while the scene resets")
@@ -90,7 +93,7 @@ class LeRobotRecorder(Recorder):
         from orca.record.episodes import EpisodeControl
 
         self.contract = ObservationContract.from_task(
-            context.task, fps=config.fps, cameras=config.cameras, text=config.task_text
+            context.task, fps=config.fps, cameras=config.cameras, text=config.task_text, tactile=config.tactile
         )
         name = str(context.task.get("name") or "demo")
         self.repo_id = config.repo_id or f"local/orca-{name}"

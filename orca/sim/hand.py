@@ -23,7 +23,7 @@ import numpy as np
 from orca.core.hand import BaseHand
 from orca.core.hand_model import HandModel
 from orca.core.joints import JOINT_NAMES, Side
-from orca.core.types import Observation
+from orca.core.types import Observation, Tactile
 
 
 class SimOrcaHand(BaseHand):
@@ -40,8 +40,12 @@ class SimOrcaHand(BaseHand):
         teleport: bool = False,
         realtime: bool = False,
         viewer: bool = False,
+        tactile: bool = False,
     ) -> None:
         super().__init__(model, hand=hand, side=side)
+        #: fingertip touch sensors (:mod:`orca.sim.sensors`): off by default, so the model is the plain scene
+        self.tactile = tactile
+        self._touch: Any = None
         self.scene = scene or f"hand_{self.model.side}"
         self.frame_skip = int(frame_skip)
         self.teleport = teleport
@@ -62,9 +66,13 @@ class SimOrcaHand(BaseHand):
 
         if self.mj_model is None:
             self._mj = mujoco
-            self.mj_model = load_model(self.scene, visuals=False)
+            self.mj_model = load_model(self.scene, visuals=False, tactile=self.tactile)
             self.mj_data = mujoco.MjData(self.mj_model)
             self.index = HandIndex.of(self.mj_model)
+            if self.tactile:
+                from orca.sim.sensors import TouchIndex
+
+                self._touch = TouchIndex(self.mj_model)
             self.reset()
             # the simulated servos start on, holding neutral (the state init_joints() leaves a real hand in)
             self._torque = True
@@ -183,13 +191,25 @@ class SimOrcaHand(BaseHand):
         self._require_sim()
         return self.mj_data.ctrl[self.index.ctrl].copy()
 
+    def get_tactile_forces(self) -> Tactile:
+        """Fingertip forces (N) from the simulated touch sensors, the layout of the real pads (fz only: the
+        simulated pads report no shear).  Needs ``tactile=True``."""
+        from orca.errors import OrcaError
+
+        self._require_sim()
+        if self._touch is None:
+            raise OrcaError("this SimOrcaHand has no touch sensors: create it with tactile=True (sink.tactile=true)")
+        return Tactile(self._touch.forces(self.mj_data), time=self.sim_time, source="sim")
+
     def observe(self, time: float | None = None, task: str = "") -> Observation:
-        """The hand's state as an :class:`~orca.core.types.Observation` (extras: ``qvel``, ``torque``)."""
+        """The hand's state as an :class:`~orca.core.types.Observation` (extras: ``qvel``, ``torque``; ``tactile``
+        with the touch sensors on)."""
         return Observation(
             state=self.get_joint_position(),
             time=self.sim_time if time is None else time,
             task=task,
             extras={"qvel": self.get_joint_velocities(), "torque": self.get_joint_torques()},
+            tactile=self.get_tactile_forces() if self._touch is not None else None,
         )
 
     def render_mirror(self):

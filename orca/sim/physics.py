@@ -31,8 +31,9 @@ def scene_file(scene: str | Path) -> Path:
     return path
 
 
-def load_model(scene: str | Path, *, visuals: bool = True) -> Any:
-    """Compile a scene (name or MJCF path); ``visuals=False`` drops the geoms that only show (the physics copy)."""
+def load_model(scene: str | Path, *, visuals: bool = True, tactile: bool = False) -> Any:
+    """Compile a scene (name or MJCF path); ``visuals=False`` drops the geoms that only show (the physics copy);
+    ``tactile=True`` adds the fingertip touch sensors (:mod:`orca.sim.sensors`)."""
     from orca.sim._gl import ensure_gl_backend
 
     ensure_gl_backend()
@@ -40,11 +41,16 @@ def load_model(scene: str | Path, *, visuals: bool = True) -> Any:
 
     path = scene_file(scene)
     try:
-        if visuals:
+        if visuals and not tactile:
             return mujoco.MjModel.from_xml_path(str(path))
         spec = mujoco.MjSpec.from_file(str(path))
-        for geom in [g for g in spec.geoms if g.contype == 0 and g.conaffinity == 0 and g.density == 0]:
-            spec.delete(geom)
+        if not visuals:
+            for geom in [g for g in spec.geoms if g.contype == 0 and g.conaffinity == 0 and g.density == 0]:
+                spec.delete(geom)
+        if tactile:
+            from orca.sim.sensors import add_fingertip_sensors
+
+            add_fingertip_sensors(spec)
         return spec.compile()
     except ValueError as e:
         raise OrcaError(f"MuJoCo cannot load {path}: {str(e).splitlines()[0]}") from None

@@ -16,7 +16,7 @@ from typing import Any
 from pydantic import Field, field_validator
 
 from orca.core.hand import BaseHand
-from orca.core.types import Image, Observation
+from orca.core.types import Image, Observation, Tactile
 from orca.errors import ConfigError
 from orca.pipeline.component import ComponentConfig, Inputs
 from orca.pipeline.registry import register
@@ -33,6 +33,7 @@ class SimSinkConfig(ComponentConfig):
     camera_height: int = Field(224, ge=16, le=960, description="image height (px)")
     camera_rate_hz: float | None = Field(30.0, gt=0, description="render at most this often (Hz); None = every tick")
     max_catchup_s: float = Field(0.1, gt=0, description="most simulated time one tick may advance (s)")
+    tactile: bool = Field(False, description="fingertip touch sensors: Observation.tactile and a 'tactile' port (N)")
 
     @field_validator("cameras")
     @classmethod
@@ -55,6 +56,8 @@ class SimSink(HandSink):
     def output_ports(self) -> dict[str, type]:
         ports: dict[str, type] = {"observation": Observation}
         ports.update({cam: Image for cam in self.config.cameras})
+        if self.config.tactile:
+            ports["tactile"] = Tactile
         return ports
 
     def scene_name(self) -> str:
@@ -75,7 +78,8 @@ class SimSink(HandSink):
     def make_hand(self) -> BaseHand:
         from orca.sim.hand import SimOrcaHand
 
-        return SimOrcaHand(self.ctx.hand, scene=self.scene_name(), viewer=self.config.viewer)
+        return SimOrcaHand(self.ctx.hand, scene=self.scene_name(), viewer=self.config.viewer,
+                           tactile=self.config.tactile)  # fmt: skip
 
     def start(self) -> None:
         super().start()
@@ -112,7 +116,9 @@ class SimSink(HandSink):
                 self._images = {cam: Image(camera=cam, pixels=px, time=t) for cam, px in frames.items()}
                 self.renders += 1
                 out.update(self._images)
-        out["observation"] = self.observe(t)
+        out["observation"] = obs = self.observe(t)
+        if obs.tactile is not None:
+            out["tactile"] = obs.tactile
         return out
 
     def _advance_to(self, t: float) -> None:
@@ -144,6 +150,7 @@ class SimSink(HandSink):
             task=str(self.ctx.task.get("text", "")),
             images=self._images,  # only the images rendered this tick
             extras=extras,
+            tactile=hand.get_tactile_forces() if self.config.tactile else None,
         )
 
     def stop(self) -> None:

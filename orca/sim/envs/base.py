@@ -4,6 +4,10 @@ Actions are joint position targets in radians, canonical order, within the range
 MuJoCo's actuator ctrlrange, never rejected; NaN or inf raise).  One env step is ``frame_skip`` physics steps of 2 ms (100 Hz control by default).  Rendering is headless
 (``rgb_array``, EGL on Linux, shadows and reflections off) from the task's cameras, or a passive viewer window
 (``human``).  Subclasses add observations, reward and termination (:mod:`orca.sim.envs.cube`).
+
+``tactile=True`` (off by default) adds the fingertip touch sensors (:mod:`orca.sim.sensors`) and appends their five
+normal forces (N, thumb..pinky) to the end of the observation (``observation.tactile``); off, the model and the
+observation are exactly the plain task's.
 """
 
 from __future__ import annotations
@@ -37,6 +41,7 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         height: int | None = None,
         frame_skip: int | None = None,
         max_episode_steps: int | None = None,
+        tactile: bool = False,
     ) -> None:
         super().__init__()
         from orca.sim._gl import ensure_gl_backend
@@ -55,7 +60,9 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         self._mj = mujoco
         self._mj_step = mujoco.mj_step
         self.scene = self.task.scene or f"hand_{self.task.side}"
-        self.model = load_model(self.scene, visuals=False)  # physics; renders use the full scene (RenderMirror)
+        self.tactile = bool(tactile)
+        # physics; renders use the full scene (RenderMirror)
+        self.model = load_model(self.scene, visuals=False, tactile=self.tactile)
         self.data = mujoco.MjData(self.model)
         self.index = HandIndex.of(self.model)
         self.frame_skip = int(frame_skip or self.task.frame_skip)
@@ -78,9 +85,14 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         self._hand_q = self.index.qpos if not self.index.contiguous else slice(0, len(self._lo))
         self._hand_v = self.index.qvel if not self.index.contiguous else slice(0, len(self._lo))
         self._hand_c = self.index.ctrl if not self.index.contiguous else slice(0, len(self._lo))
+        self._touch: Any = None
+        if self.tactile:
+            from orca.sim.sensors import TouchIndex
+
+            self._touch = TouchIndex(self.model)
         self._setup()
         self._reset_state({})
-        obs = self._obs()
+        obs = self._observation()
         self.observation_space = spaces.Box(-np.inf, np.inf, shape=obs.shape, dtype=np.float64)
 
     # --- what subclasses specialise ----------------------------------------------------------------------------
@@ -97,6 +109,17 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
     def _obs(self) -> np.ndarray:
         d = self.data
         return np.concatenate((d.qpos[self._hand_q], d.qvel[self._hand_v]))
+
+    def _observation(self) -> np.ndarray:
+        """The task's observation, plus the fingertip forces at its end when ``tactile`` is on."""
+        obs = self._obs()
+        return obs if self._touch is None else np.concatenate((obs, self._touch.normal(self.data)))
+
+    def tactile_forces(self) -> np.ndarray:
+        """(5,) fingertip normal forces (N, thumb..pinky); needs ``tactile=True``."""
+        if self._touch is None:
+            raise OrcaError("this env has no touch sensors: make it with tactile=True")
+        return self._touch.normal(self.data)
 
     def _reward_done(self) -> tuple[float, bool, dict[str, Any]]:
         """(reward, terminated, info) after a step."""
@@ -142,7 +165,7 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         self._steps = 0
         if self.render_mode == "human":
             self.render()
-        return self._obs(), {}
+        return self._observation(), {}
 
     def step(self, action):
         d = self.data
@@ -157,7 +180,7 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         truncated = self.max_episode_steps is not None and self._steps >= self.max_episode_steps and not terminated
         if self.render_mode == "human":
             self.render()
-        return self._obs(), reward, terminated, truncated, info
+        return self._observation(), reward, terminated, truncated, info
 
     def render(self):
         if self.render_mode is None:
