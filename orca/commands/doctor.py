@@ -28,7 +28,8 @@ def register(app: typer.Typer) -> None:
             from orca.hardware.detect import list_ports
             from orca.hardware.sensing.doctor import check_sensing
 
-            candidates = [p.device for p in list_ports() if p.device != rep.port] if sensor_port == "auto" else [sensor_port]
+            candidates = ([p.device for p in list_ports() if p.device != rep.port and p.vid is not None]
+                          if sensor_port == "auto" else [sensor_port])  # fmt: skip
             for level, message in check_sensing(candidates)[1]:
                 rep.add(level, message)
         echo(render(rep))

@@ -95,7 +95,8 @@ class OrcaHandTouch(OrcaHand):
         if self.sensor_port in ("auto", "", None):
             from orca.hardware.detect import list_ports
 
-            candidates = [pi.device for pi in list_ports() if pi.device != self.port]
+            # USB serial ports only (a sensing board is a USB CDC or adapter), never the motor bus
+            candidates = [pi.device for pi in list_ports() if pi.device != self.port and pi.vid is not None]
         else:
             candidates = [self.sensor_port]
         if self.variant != "auto" and self.sensor_port not in ("auto", "", None):

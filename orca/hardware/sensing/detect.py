@@ -36,7 +36,7 @@ class SensingDetection:
     undeclared: tuple[str, ...] = ()
 
     def describe(self) -> str:
-        how = f"provisioned CFG={self.info.config}" if self.declared else "probed"
+        how = f"provisioned CFG={self.info.config}" if self.declared and self.info is not None else "probed"
         where = f" on {self.port} at {self.baudrate} baud" if self.port else ""
         text = f"{self.variant} ({how}){where}"
         if self.missing:

@@ -99,7 +99,8 @@ class EncoderClient:
 
     def sample_counts(self, duration_s: float = 0.1) -> np.ndarray:
         """Circular mean counts over ``duration_s`` of valid frames (for anchoring)."""
-        samples, last = [], -1
+        samples: list[np.ndarray] = []
+        last = -1
         end = time.monotonic() + duration_s
         while time.monotonic() < end or not samples:
             r = self.latest()

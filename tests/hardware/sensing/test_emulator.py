@@ -14,8 +14,8 @@ from orca.core.joints import JOINT_INDEX
 from orca.hardware.emulator.sensing import SensingBoard
 from orca.hardware.sensing import protocol as p
 from orca.hardware.sensing.doctor import check_sensing
-from orca.hardware.sensing.encoders import EncoderClient
 from orca.hardware.sensing.encoder_calibration import EncoderCalibration
+from orca.hardware.sensing.encoders import EncoderClient
 from orca.hardware.sensing.link import SensingError, SensingLink
 
 
