@@ -6,6 +6,7 @@ root: null               # null = <pipeline.output_dir>/datasets/<name>
 fps: null                # null = the task's fps
 cameras: null            # null = every camera of the task
 task_text: null          # null = task.text
+tactile: null         # store fingertip forces as observation.tactile (15 N values); null = the task's "tactile"
 num_episodes: 10
 episode_time_s: 30.0
 reset_time_s: 0.0

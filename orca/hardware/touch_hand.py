@@ -29,6 +29,7 @@ from orca.core.joints import FINGERS, JOINT_NAMES
 from orca.core.types import OrcaJointPositions, Tactile
 from orca.errors import OrcaError
 from orca.hardware.hand import OrcaHand
+from orca.hardware.link import PortLostError
 from orca.hardware.sensing import joint_encoders as je
 from orca.hardware.sensing import joint_loop as jl
 from orca.hardware.sensing import protocol as p
@@ -168,7 +169,14 @@ class OrcaHandTouch(OrcaHand):
             self._teardown_sensing()
 
     # --- tactile -------------------------------------------------------------------------------------------------
+    def _require_link(self) -> None:
+        if self.link is not None and self.link.lost is not None:
+            raise PortLostError(
+                f"lost the sensing board's port {self.link.port} ({self.link.lost}): plug it back in and reconnect"
+            )
+
     def _require_tactile(self) -> TactileClient:
+        self._require_link()
         if self.tactile is None:
             raise SensingUnavailableError(
                 f"this hand has no tactile sensors connected (variant {self.variant}): connect() a touch or full hand"
@@ -218,6 +226,7 @@ class OrcaHandTouch(OrcaHand):
 
     # --- joint encoders --------------------------------------------------------------------------------------
     def _require_encoders(self) -> EncoderClient:
+        self._require_link()
         if self.encoders is None:
             raise SensingUnavailableError(
                 f"this hand has no joint encoders connected (variant {self.variant}): connect() a joint or full hand"

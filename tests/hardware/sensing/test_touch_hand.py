@@ -202,3 +202,21 @@ def test_declared_but_silent_encoders_are_named(sensing_rig):
     board.has_encoders, board.has_tactile = True, False
     board.provisioned = False
     assert detect_sensing([board.port, emu.port]).variant == "joint"
+
+
+def test_an_unplugged_sensing_board_is_a_clear_error_not_stale_numbers(sensing_rig):
+    from orca.hardware.link import PortLostError
+
+    emu, board, path = sensing_rig("touch")
+    hand = connect(emu, board, path)
+    try:
+        assert hand.get_tactile_forces() is not None
+        board.stop()  # the adapter disappears
+        deadline = time.monotonic() + 2.0
+        while hand.link.lost is None and time.monotonic() < deadline:
+            time.sleep(0.02)
+        with pytest.raises(PortLostError, match="sensing board's port"):
+            hand.get_tactile_forces()
+        hand.get_joint_positions_array()  # the motors still answer
+    finally:
+        hand.disconnect()
