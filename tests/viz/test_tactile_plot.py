@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from orca.core.types import Tactile
 from orca.record.codec import BY_TYPE
@@ -22,6 +23,7 @@ def _recording(path, with_tactile=True):
     w.close()
 
 
+@pytest.mark.slow
 def test_orca_plot_draws_the_forces(tmp_path, capsys):
     from orca.cli import main
     from orca.viz.tactile import read_tactile

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 
+@pytest.mark.slow
 def test_real_touch_sink_records_tactile_and_leaves_torque_off(sensing_rig, tmp_path, capsys):
     from orca.cli import main
     from orca.record.codec import BY_SCHEMA

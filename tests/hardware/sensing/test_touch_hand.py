@@ -115,6 +115,7 @@ def test_joint_hand_reads_the_joint_past_the_slack(sensing_rig):
         hand.disconnect()
 
 
+@pytest.mark.slow
 def test_closed_loop_takes_up_the_slack_the_open_loop_leaves(sensing_rig):
     errors = {}
     for closed in (False, True):
