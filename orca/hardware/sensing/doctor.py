@@ -6,9 +6,10 @@ auto-stream is not switched on).
 
 from __future__ import annotations
 
+import time
 from collections.abc import Iterable
 
-from orca.core.joints import FINGERS
+from orca.core.joints import FINGERS, JOINT_NAMES
 from orca.hardware.sensing import protocol as p
 from orca.hardware.sensing.detect import SensingDetection, detect_sensing
 
@@ -34,22 +35,17 @@ def check_sensing(candidates: Iterable[str]) -> tuple[SensingDetection, list[tup
                 client = TactileClient(link)
                 fingers = client.read_layout()
                 lost = [f for f in FINGERS if f not in fingers]
-                out.append(("warn" if lost else "ok",
-                            f"fingertips: {', '.join(f'{f} ({client.taxel_counts[f]} taxels)' for f in fingers) or 'none'}"
-                            + (f"; not connected: {', '.join(lost)} (check the fingertip cables)" if lost else "")))  # fmt: skip
+                seen = ", ".join(f"{f} ({client.taxel_counts[f]} taxels)" for f in fingers) or "none"
+                tail = f"; not connected: {', '.join(lost)} (check the fingertip cables)" if lost else ""
+                out.append(("warn" if lost else "ok", f"fingertips: {seen}{tail}"))
             if encoders and found.probed_encoders:
                 enc = EncoderClient(link)
                 enc.start()
-                import time
-
                 time.sleep(0.25)
                 r = enc.latest()
-                bad = [] if r is None else [i for i, ok in enumerate(r.valid) if not ok]
-                from orca.core.joints import JOINT_NAMES
-
-                out.append(("warn" if bad else "ok",
-                            f"joint encoders: {enc.rate_hz():.0f} frames/s"
-                            + (f"; invalid readings on {', '.join(JOINT_NAMES[i] for i in bad)} (magnet or cable)" if bad else "")))  # fmt: skip
+                bad = [] if r is None else [JOINT_NAMES[i] for i, ok in enumerate(r.valid) if not ok]
+                tail = f"; invalid readings on {', '.join(bad)} (magnet or cable)" if bad else ""
+                out.append(("warn" if bad else "ok", f"joint encoders: {enc.rate_hz():.0f} frames/s{tail}"))
     except (SensingError, PortOpenError, OSError) as e:
         out.append(("error", f"sensing board on {found.port}: {e}"))
     return found, out

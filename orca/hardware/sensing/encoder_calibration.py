@@ -94,6 +94,6 @@ class EncoderCalibration:
         except Exception as e:
             raise EncoderCalibrationError(
                 f"the encoder anchors in {path} cannot be read ({type(e).__name__}: {e}): delete the file and "
-                "re-anchor (`orca calibrate` with the sensing port, or hand.anchor_encoders())"
+                "re-anchor with hand.anchor_encoders() (OrcaHandTouch)"
             ) from None
         return cls(side, counts, angles)

@@ -90,7 +90,9 @@ class EncoderClient:
     def joint_positions(self, reading: EncoderReading | None = None) -> tuple[np.ndarray, np.ndarray]:
         """``(q, valid)``: angles in rad (NaN where a slot reads invalid) from the newest (or the given) frame."""
         if self.calibration is None:
-            raise SensingError("the joint encoders are not anchored: run `orca calibrate` (it anchors them) first")
+            raise SensingError(
+                "the joint encoders are not anchored: run hand.anchor_encoders() once (needs calibrated motors)"
+            )
         r = reading or self.latest()
         if r is None:
             raise SensingError(f"no joint-encoder frame has arrived from {self.link.port}")
