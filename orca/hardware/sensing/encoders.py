@@ -39,13 +39,25 @@ class EncoderClient:
 
     def __init__(self, link: SensingLink, calibration: EncoderCalibration | None = None) -> None:
         self.link = link
-        self.calibration = calibration
+        self._calibration = calibration
+        self._cal_version = 0
         self._lock = threading.Lock()
         self._latest: EncoderReading | None = None
+        self._raw: tuple[bytes, float, int] | None = None
+        self._angles: tuple[tuple[int, int], np.ndarray, np.ndarray] | None = None
         self._first = threading.Event()
         self.frames_ok = 0
         self.frames_bad = 0
         self._t_first = 0.0
+
+    @property
+    def calibration(self) -> EncoderCalibration | None:
+        return self._calibration
+
+    @calibration.setter
+    def calibration(self, value: EncoderCalibration | None) -> None:
+        self._calibration = value
+        self._cal_version += 1  # cached angles were decoded with the old anchors
 
     def start(self) -> None:
         self.link.on_frame(p.AUTO_ENCODER, self._on_frame)
@@ -54,21 +66,26 @@ class EncoderClient:
         self.link.on_frame(p.AUTO_ENCODER, None)
 
     def _on_frame(self, frame: bytes, t: float) -> None:
-        try:
-            f = p.decode_encoder_frame(frame)
-        except p.FrameError:
-            with self._lock:
-                self.frames_bad += 1
-            return
+        # The reader thread only keeps the newest frame (its LRC and length were checked by the scanner); decoding
+        # happens on demand, once per frame that is actually read, so 466 frames/s cost the control tick nothing.
         with self._lock:
+            if len(frame) != p.ENCODER_FRAME_SIZE:
+                self.frames_bad += 1
+                return
             self.frames_ok += 1
             if not self._t_first:
                 self._t_first = t
-            self._latest = EncoderReading(f.counts[je.SLOTS], f.valid[je.SLOTS], t, self.frames_ok)
+            self._raw = (frame, t, self.frames_ok)
         self._first.set()
 
     def latest(self) -> EncoderReading | None:
         with self._lock:
+            raw = self._raw
+            if raw is None:
+                return None
+            if self._latest is None or self._latest.seq != raw[2]:
+                f = p.decode_encoder_frame(raw[0])
+                self._latest = EncoderReading(f.counts[je.SLOTS], f.valid[je.SLOTS], raw[1], raw[2])
             return self._latest
 
     def wait_first(self, timeout_s: float = 0.5) -> EncoderReading:
@@ -89,15 +106,20 @@ class EncoderClient:
 
     def joint_positions(self, reading: EncoderReading | None = None) -> tuple[np.ndarray, np.ndarray]:
         """``(q, valid)``: angles in rad (NaN where a slot reads invalid) from the newest (or the given) frame."""
-        if self.calibration is None:
+        if self._calibration is None:
             raise SensingError(
                 "the joint encoders are not anchored: run hand.anchor_encoders() once (needs calibrated motors)"
             )
         r = reading or self.latest()
         if r is None:
             raise SensingError(f"no joint-encoder frame has arrived from {self.link.port}")
-        q = self.calibration.to_rad(r.counts)
-        return np.where(r.valid, q, np.nan), r.valid.copy()
+        key = (r.seq, self._cal_version)
+        cached = self._angles
+        if cached is not None and cached[0] == key and r.seq > 0:
+            return cached[1].copy(), cached[2].copy()
+        q = np.where(r.valid, self._calibration.to_rad(r.counts), np.nan)
+        self._angles = (key, q, r.valid.copy())
+        return q.copy(), r.valid.copy()
 
     def sample_counts(self, duration_s: float = 0.1) -> np.ndarray:
         """Circular mean counts over ``duration_s`` of valid frames (for anchoring)."""
