@@ -9,7 +9,7 @@ the driver in this process.  Interleaved per round, each for ``--seconds``:
   streams, every tick trims the targets by the encoder error (the PI joint loop) and reads the newest tactile
   frame, and the returned state is the encoders'.
 
-Printed: tick rate and p50/p99 of each, the sensing streams' frame rates as received during the loop, and the
+Printed: tick rate and p50/p99 of each, the host CPU per tick (the driver process, every thread), the sensing streams' frame rates as received during the loop, and the
 cost (the difference of the median ticks; the motor loop's target is 100 Hz, a 10 ms tick).
 
 Run: ``PYTHONPATH=$PWD python benchmarks/bench_sensing.py [--rounds 3 --seconds 3]`` (full run: about 1 min on
@@ -90,11 +90,14 @@ def run(driver: str, emu: EmulatorProcess, cal: str, seconds: float) -> dict[str
         enc0 = tac0 = 0
         if driver != "OrcaHand":
             enc0, tac0 = hand.encoders.frames_ok, hand.tactile.frames_ok  # type: ignore[attr-defined]
-        t0 = time.perf_counter()
+        t0, cpu0 = time.perf_counter(), time.process_time()
         laps = _loop(tick, seconds)
-        span = time.perf_counter() - t0
+        span, cpu = time.perf_counter() - t0, time.process_time() - cpu0
         out = {"rate_hz": len(laps) / sum(laps), "p50_ms": 1e3 * float(np.median(laps)),
-               "p99_ms": 1e3 * float(np.percentile(laps, 99))}  # fmt: skip
+               "p99_ms": 1e3 * float(np.percentile(laps, 99)),
+               # CPU of the driver process (every thread: the sensing reader too) per tick: what the sensing costs
+               # the host, unlike wall time hardly moved by other jobs on a shared machine
+               "cpu_ms": 1e3 * cpu / (len(laps) + WARMUP)}  # fmt: skip
         if driver != "OrcaHand":
             out["encoder_hz"] = (hand.encoders.frames_ok - enc0) / span  # type: ignore[attr-defined]
             out["tactile_hz"] = (hand.tactile.frames_ok - tac0) / span  # type: ignore[attr-defined]
@@ -131,22 +134,24 @@ def main() -> None:
                     extra = (f"; encoder {res['encoder_hz']:.0f} frames/s, tactile {res['tactile_hz']:.0f} frames/s"
                              if "encoder_hz" in res else "")  # fmt: skip
                     print(f"round {r + 1} {driver:<14} {res['rate_hz']:7.1f} Hz (p50 {res['p50_ms']:.2f} ms, "
-                          f"p99 {res['p99_ms']:.2f} ms){extra}", flush=True)  # fmt: skip
+                          f"p99 {res['p99_ms']:.2f} ms, CPU {res['cpu_ms']:.2f} ms/tick){extra}", flush=True)  # fmt: skip
     finally:
         emu.stop()
     med = {k: {m: statistics.median(x[m] for x in v) for m in v[0]} for k, v in results.items()}
     plain, touch = med["OrcaHand"], med["OrcaHandTouch"]
     print()
     print(f"{args.rounds} interleaved rounds of {args.seconds:g} s, medians; 17 Dynamixel motors at 1 Mbaud")
-    print("| driver | tick rate | p50 / p99 tick | encoder frames/s | tactile frames/s |")
-    print("|---|---|---|---|---|")
-    print(f"| OrcaHand (motors) | {plain['rate_hz']:.0f} Hz | {plain['p50_ms']:.2f} / {plain['p99_ms']:.2f} ms | - | - |")
+    print("| driver | tick rate | p50 / p99 tick | host CPU / tick | encoder frames/s | tactile frames/s |")
+    print("|---|---|---|---|---|---|")
+    print(f"| OrcaHand (motors) | {plain['rate_hz']:.0f} Hz | {plain['p50_ms']:.2f} / {plain['p99_ms']:.2f} ms | "
+          f"{plain['cpu_ms']:.2f} ms | - | - |")  # fmt: skip
     print(f"| OrcaHandTouch (full: loop + tactile) | {touch['rate_hz']:.0f} Hz | {touch['p50_ms']:.2f} / "
-          f"{touch['p99_ms']:.2f} ms | {touch['encoder_hz']:.0f} | {touch['tactile_hz']:.0f} |")  # fmt: skip
+          f"{touch['p99_ms']:.2f} ms | {touch['cpu_ms']:.2f} ms | {touch['encoder_hz']:.0f} | "
+          f"{touch['tactile_hz']:.0f} |")  # fmt: skip
     cost = touch["p50_ms"] - plain["p50_ms"]
     verdict = "within" if touch["p99_ms"] < 10.0 else "outside"
-    print(f"sensing costs the motor tick {cost:+.2f} ms at p50; p99 {touch['p99_ms']:.2f} ms is {verdict} the 10 ms "
-          "(100 Hz) tick")  # fmt: skip
+    print(f"sensing costs the motor tick {cost:+.2f} ms at p50 and {touch['cpu_ms'] - plain['cpu_ms']:+.2f} ms of host "
+          f"CPU; p99 {touch['p99_ms']:.2f} ms is {verdict} the 10 ms (100 Hz) tick")  # fmt: skip
 
 
 if __name__ == "__main__":
