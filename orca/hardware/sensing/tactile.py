@@ -46,6 +46,8 @@ class TactileClient:
         self._seq = 0
         self._running = False
         self._layout_stale = False
+        self._rereading = False
+        self._last_reread = 0.0
         self._offsets: np.ndarray | None = None
         self._taxel_offsets: dict[str, np.ndarray] = {}
         self.frames_ok = 0
@@ -153,14 +155,31 @@ class TactileClient:
         return Tactile(forces, taxels, time=t, seq=seq, saturated=saturated, source="tactile")
 
     def latest(self) -> Tactile | None:
-        """The newest frame's forces, or None before the first frame.  Re-reads the layout after a change."""
+        """The newest frame's forces, or None before the first frame.  Never blocks: after a layout change the
+        layout is re-read on a thread of its own (at most once a second), so a control tick that reads the
+        fingertips never waits on a register round trip."""
         if self._layout_stale and self._running:
-            try:
-                self.read_layout()
-            except SensingError:
-                pass
+            self._reread_soon()
         with self._lock:
             return self._latest
+
+    def _reread_soon(self) -> None:
+        now = time.monotonic()
+        with self._lock:
+            if self._rereading or now - self._last_reread < 1.0:
+                return
+            self._rereading, self._last_reread = True, now
+
+        def reread() -> None:
+            try:
+                self.read_layout()
+            except (SensingError, OSError):
+                pass  # the board is busy or gone: the next stale frame asks again
+            finally:
+                with self._lock:
+                    self._rereading = False
+
+        threading.Thread(target=reread, name="orca-tactile-layout", daemon=True).start()
 
     def wait_first(self, timeout_s: float = 2.0) -> Tactile:
         if not self._first.wait(timeout_s):
