@@ -7,10 +7,11 @@ from orca.schema.contract import (
     IMAGE_PREFIX,
     ROBOT_TYPE,
     STATE_KEY,
+    TACTILE_KEY,
     CameraSpec,
     ObservationContract,
     task_fps,
 )
 
-__all__ = ["ACTION_KEY", "DEFAULT_FPS", "IMAGE_PREFIX", "ROBOT_TYPE", "STATE_KEY", "CameraSpec",
+__all__ = ["ACTION_KEY", "DEFAULT_FPS", "IMAGE_PREFIX", "ROBOT_TYPE", "STATE_KEY", "TACTILE_KEY", "CameraSpec",
            "ObservationContract", "task_fps"]  # fmt: skip
