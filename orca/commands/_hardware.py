@@ -32,9 +32,10 @@ def hand_model(overrides: Sequence[str]) -> Any:
 def make_hand(overrides: Sequence[str], port: str, baudrate: int | None, calibration: str | None, **kw: Any) -> Any:
     """The hand for a command that streams to it: its motors' bus watchdog is armed (they stop by themselves
     0.1 s after the host goes silent: kill -9, a crash, a pulled cable)."""
-    from orca.hardware.hand import STREAMING_WATCHDOG_S, HardwareOptions, OrcaHand
+    from orca.hardware.hand import CLI_OPTIONS, STREAMING_WATCHDOG_S, HardwareOptions, OrcaHand
 
     kw.setdefault("options", HardwareOptions(bus_watchdog_s=STREAMING_WATCHDOG_S))
+    kw.setdefault("option_names", CLI_OPTIONS)  # hints say --port / --calibration
     return OrcaHand(hand_model(overrides), port=port, baudrate=baudrate, calibration_path=calibration, **kw)
 
 

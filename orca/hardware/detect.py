@@ -76,8 +76,14 @@ class PortChoice:
     reason: str
 
 
-def choose_port(ports: Iterable[PortInfo], family: str | None = None) -> PortChoice:
-    """The port the hand is most likely on, or a :class:`PortNotFoundError` that lists the candidates."""
+#: how the Python API spells the port in hints; commands pass their own (``--port <device>``, ``sink.port=<device>``)
+PORT_OPTION = "port=<device>"
+
+
+def choose_port(ports: Iterable[PortInfo], family: str | None = None, *, option: str = PORT_OPTION) -> PortChoice:
+    """The port the hand is most likely on, or a :class:`PortNotFoundError` that lists the candidates.
+
+    ``option``: how the caller names the port setting, so the hint says what to type where the user is."""
     ports = [p for p in ports if p.vid not in NOT_MOTORS]
     usb = [p for p in ports if p.vid is not None]
     known = [p for p in usb if p.adapter is not None]
@@ -89,7 +95,7 @@ def choose_port(ports: Iterable[PortInfo], family: str | None = None) -> PortCho
         if len(group) > 1:
             raise PortNotFoundError(
                 f"several motor adapters are plugged in ({'; '.join(p.describe() for p in group)}): "
-                "choose one with port=<device>"
+                f"choose one with {option}"
             )
     if len(usb) == 1:
         return PortChoice(usb[0].device, "the only USB serial port")
@@ -97,11 +103,11 @@ def choose_port(ports: Iterable[PortInfo], family: str | None = None) -> PortCho
         hint = f" (other serial ports: {', '.join(p.device for p in ports)})" if ports else ""
         raise PortNotFoundError(
             "no USB serial port found: plug in the hand's USB adapter (U2D2 or the Feetech board) and power it, "
-            f"or pass port=<device>{hint}"
+            f"or pass {option}{hint}"
         )
     raise PortNotFoundError(
         f"cannot tell which serial port is the hand ({'; '.join(p.describe() for p in usb)}): choose one with "
-        "port=<device>"
+        f"{option}"
     )
 
 

@@ -88,7 +88,7 @@ def diagnose(
     rep.ports = [p.describe() for p in ports]
     if port in ("auto", ""):
         try:
-            choice = choose_port(ports, model.family)
+            choice = choose_port(ports, model.family, option="--port <device>")  # `orca doctor --port`
         except PortNotFoundError as e:
             rep.add("error", str(e))
             return rep

@@ -82,6 +82,21 @@ class HardwareOptions:
     bus_watchdog_s: float = 0.0
 
 
+@dataclass(frozen=True)
+class OptionNames:
+    """How the caller spells the hand's settings, so a hint names what to type where the user is: the Python
+    API's keywords by default; :data:`CLI_OPTIONS` for the hardware commands, :data:`SINK_OPTIONS` for sink=real."""
+
+    port: str = "port=<device>"
+    calibration: str = "calibration_path=<file>"
+
+
+#: the hardware commands (`orca calibrate/doctor/tension/stress`)
+CLI_OPTIONS = OptionNames(port="--port <device>", calibration="--calibration <file>")
+#: `orca run/record sink=real`
+SINK_OPTIONS = OptionNames(port="sink.port=<device>", calibration="sink.calibration_path=<file>")
+
+
 _OPEN_HANDS: weakref.WeakSet[OrcaHand] = weakref.WeakSet()
 
 
@@ -114,8 +129,11 @@ class OrcaHand(BaseHand):
         baudrate: int | None = None,
         calibration_path: str | Path | None = None,
         options: HardwareOptions | None = None,
+        option_names: OptionNames | None = None,
     ) -> None:
         super().__init__(model, hand=hand or "dynamixel", side=side)
+        #: how hints name the port and calibration settings (the caller's spelling)
+        self.option_names = option_names or OptionNames()
         self._detect_family = model is None and hand is None
         self._detect_baud = baudrate is None
         self._explicit_calibration = calibration_path is not None
@@ -186,7 +204,7 @@ class OrcaHand(BaseHand):
             return self.port
         from orca.hardware.detect import choose_port, list_ports
 
-        choice = choose_port(list_ports(), self.model.family)
+        choice = choose_port(list_ports(), self.model.family, option=self.option_names.port)
         log.info("using %s (%s)", choice.device, choice.reason)
         return choice.device
 
@@ -257,8 +275,8 @@ class OrcaHand(BaseHand):
         why = data.matches(self.model)
         if why:
             raise CalibrationFileError(
-                f"calibration file {path} does not belong to this hand: {why}; pass calibration_path= for this "
-                "hand or run `orca calibrate`"
+                f"calibration file {path} does not belong to this hand: {why}; pass "
+                f"{self.option_names.calibration} for this hand or run `orca calibrate`"
             )
         if self.model.family == "feetech" and self.chain is not None:
             self._check_homing_offsets(data)

@@ -56,7 +56,7 @@ class RealSink(HandSink):
         return {**super().output_ports(), **{cam: Image for cam in self.config.cameras or {}}}
 
     def make_hand(self) -> BaseHand:
-        from orca.hardware.hand import HardwareOptions, OrcaHand
+        from orca.hardware.hand import SINK_OPTIONS, HardwareOptions, OrcaHand
 
         c = self.config
         options = HardwareOptions(
@@ -65,7 +65,8 @@ class RealSink(HandSink):
             bus_watchdog_s=c.bus_watchdog_s,
         )  # fmt: skip
         return OrcaHand(
-            self.ctx.hand, port=c.port, baudrate=c.baudrate, calibration_path=c.calibration_path, options=options
+            self.ctx.hand, port=c.port, baudrate=c.baudrate, calibration_path=c.calibration_path, options=options,
+            option_names=SINK_OPTIONS,
         )
 
     def start(self) -> None:

@@ -49,3 +49,34 @@ def test_nothing_answering_names_what_was_tried(emulator_factory):
     emu.power_off()
     with pytest.raises(BusNotFoundError, match="dynamixel@1000000.*feetech@1000000.*powered"):
         probe_bus(emu.port, list(range(1, 18)), bauds={"dynamixel": (1_000_000,), "feetech": (1_000_000,)})
+
+
+def test_port_hints_name_the_option_of_the_command_in_use(monkeypatch, tmp_path, capsys):
+    """No adapter plugged in: the hint names the setting where the user is (Python keyword, --port, sink.port=)."""
+    from orca.hardware import detect
+
+    monkeypatch.setattr(detect, "list_ports", lambda: [BUILTIN])
+    with pytest.raises(PortNotFoundError, match="or pass --port <device>"):
+        choose_port([BUILTIN], "dynamixel", option="--port <device>")
+
+    from orca.hardware.hand import OrcaHand
+
+    with pytest.raises(PortNotFoundError, match=r"or pass port=<device> \("):  # the Python API: a keyword
+        OrcaHand(calibration_path=tmp_path / "c.yaml", hand="dynamixel", baudrate=1_000_000).connect()
+
+    from orca.cli import main  # the hardware commands: their flag
+
+    cal = ["--calibration", str(tmp_path / "c.yaml")]
+    for cmd in (["calibrate", *cal], ["doctor", *cal], ["tension", "--yes"], ["stress", *cal]):
+        main([*cmd, "hand=dynamixel"])
+        out = capsys.readouterr()
+        text = out.out + out.err
+        assert "--port <device>" in text and "pass port=" not in text, (cmd, text)
+
+    from orca.config import compose  # `orca run sink=real`: the sink's key
+    from orca.pipeline import build_pipeline
+
+    cfg = compose(["sink=real", f"sink.calibration_path={tmp_path / 'c.yaml'}", "pipeline.status=false",
+                   "pipeline.duration_s=0.1"])  # fmt: skip
+    with pytest.raises(PortNotFoundError, match=r"or pass sink\.port=<device>"):
+        build_pipeline(cfg).run()

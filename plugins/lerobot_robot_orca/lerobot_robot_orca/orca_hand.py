@@ -92,10 +92,13 @@ class OrcaHand(Robot):
             from orca.hands.mock import MockOrcaHand
 
             return MockOrcaHand(hand=cfg.hand, side=cfg.side)
+        from orca.hardware.hand import OptionNames
         from orca.hardware.hand import OrcaHand as SerialOrcaHand
 
+        names = OptionNames(port="--robot.port=<device>", calibration="--robot.calibration_dir=<folder>")
         return SerialOrcaHand(
-            hand=cfg.hand, side=cfg.side, port=cfg.port, baudrate=cfg.baudrate, calibration_path=self._calibration_path
+            hand=cfg.hand, side=cfg.side, port=cfg.port, baudrate=cfg.baudrate, calibration_path=self._calibration_path,
+            option_names=names,
         )
 
     @property
