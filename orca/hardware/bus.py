@@ -7,6 +7,12 @@ cable shows up as a number in ``orca doctor`` and in run summaries instead of as
 
 Every status packet's error byte is kept in :attr:`Bus.alerts` (Dynamixel Alert bit / Feetech status bits) for the
 safety layer to act on.
+
+**Split-phase reads.**  ``begin_sync_read`` / ``begin_fast_sync_read`` / ``begin_fast_bulk_read`` put a request
+(with reply-less packets ahead of it, e.g. the goals) on the wire and return at once; :meth:`Bus.finish` collects
+and validates the reply later, against the deadline set when the request was sent, with the same retries as the
+blocking calls (which are ``begin_*`` + ``finish``).  While a read is in flight the wire belongs to it: any other
+transaction first collects that reply (kept for ``finish``), so a reply is never taken as another request's.
 """
 
 from __future__ import annotations
@@ -14,7 +20,7 @@ from __future__ import annotations
 import abc
 import os
 import time
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from orca.errors import OrcaError
@@ -59,6 +65,18 @@ class SyncResult:
         return [i for i in ids if i not in self.data]
 
 
+@dataclass
+class _Flight:
+    """A request on the wire whose reply is not collected yet."""
+
+    expect: list[int]
+    deadline: float
+    fast: bool
+    reply_len: int | Mapping[int, int] | None
+    #: what the collected replies become (validation of the layout, retries of the missing ids)
+    then: Callable[[dict[int, tuple[int, bytes]]], SyncResult] | None = None
+
+
 class Bus(abc.ABC):
     """What both families share: the link, deadlines, reply collection, retries and statistics."""
 
@@ -89,6 +107,8 @@ class Bus(abc.ABC):
         #: the bus was silent long enough for the motors' watchdog to stop them (cleared by whoever re-arms it)
         self.quiet_seen = False
         self._rx = bytearray()
+        self._flight: _Flight | None = None
+        self._settled: SyncResult | None = None
 
     # --- lifecycle -------------------------------------------------------------------------------------
     def open(self) -> None:
@@ -101,6 +121,7 @@ class Bus(abc.ABC):
             self.timeout_margin_s = max(self.timeout_margin_s, 2e-3 * timer + 0.005)
 
     def close(self) -> None:
+        self._flight = self._settled = None
         self.link.close()
 
     @property
@@ -154,12 +175,24 @@ class Bus(abc.ABC):
 
     def sync_read(self, ids: Sequence[int], address: int, length: int, *, prefix: bytes = b"") -> SyncResult:
         """SYNC_READ ``length`` bytes at ``address`` from every id; missing replies are retried (only those)."""
-        out = SyncResult()
+        return self._complete(self._sync_read_flight(ids, address, length, prefix))
+
+    def begin_sync_read(self, ids: Sequence[int], address: int, length: int, *, prefix: bytes = b"") -> None:
+        """The first attempt of :meth:`sync_read` goes on the wire; :meth:`finish` collects it (and retries)."""
+        self._begin(self._sync_read_flight(ids, address, length, prefix))
+
+    def _sync_read_flight(self, ids: Sequence[int], address: int, length: int, prefix: bytes) -> _Flight:
         todo = list(ids)
-        for attempt in range(self.retries + 1):
-            pkt = self._sync_read_packet(todo, address, length)
-            got = self._exchange(pkt, todo, len(todo) * self._status_size(length), prefix=prefix, reply_len=length)
-            prefix = b""
+        pkt = self._sync_read_packet(todo, address, length)
+        flight = self._request(pkt, todo, len(todo) * self._status_size(length), prefix=prefix, reply_len=length)
+        flight.then = lambda got: self._sync_read_rest(got, todo, address, length)
+        return flight
+
+    def _sync_read_rest(self, got: dict[int, tuple[int, bytes]], ids: list[int], address: int, length: int) -> SyncResult:
+        out = SyncResult()
+        todo = ids
+        attempt = 0
+        while True:
             for i, (err, data) in got.items():
                 if len(data) == length:
                     out.data[i] = data
@@ -168,10 +201,46 @@ class Bus(abc.ABC):
             if not todo:
                 if attempt:
                     self.stats.recovered += 1
-                break
-            if attempt < self.retries:
-                self.stats.retries += 1
-        return out
+                return out
+            if attempt >= self.retries:
+                return out
+            self.stats.retries += 1
+            attempt += 1
+            pkt = self._sync_read_packet(todo, address, length)
+            got = self._exchange(pkt, todo, len(todo) * self._status_size(length), reply_len=length)
+
+    # --- split phase -----------------------------------------------------------------------------------
+    @property
+    def in_flight(self) -> bool:
+        """Whether a split-phase read awaits :meth:`finish`."""
+        return self._flight is not None or self._settled is not None
+
+    def _complete(self, flight: _Flight) -> SyncResult:
+        """A blocking read: collect its reply now (a split-phase read in flight was settled by ``_request`` and
+        stays there for its own :meth:`finish`)."""
+        got = self._collect(flight)
+        return flight.then(got) if flight.then is not None else SyncResult()
+
+    def _begin(self, flight: _Flight) -> None:
+        self._settled = None  # an earlier read nobody finished: superseded
+        self._flight = flight
+
+    def finish(self) -> SyncResult:
+        """Collect the reply of the split-phase read in flight (waiting at most until the deadline set when it was
+        sent), validated and retried as the blocking read would be."""
+        if self._settled is not None:
+            out, self._settled = self._settled, None
+            return out
+        flight, self._flight = self._flight, None
+        if flight is None:
+            raise RuntimeError("Bus.finish() without a read in flight (call a begin_* first)")
+        return self._complete(flight)
+
+    def settle(self) -> None:
+        """Another transaction needs the wire: collect the reply in flight first and keep it for :meth:`finish`."""
+        flight, self._flight = self._flight, None
+        if flight is not None:
+            self._settled = self._complete(flight)
 
     def ping(self, motor_id: int, *, retries: int | None = None) -> tuple[int, int] | None:
         """``(model_number, firmware)`` or None if nothing answers."""
@@ -193,6 +262,7 @@ class Bus(abc.ABC):
 
     def send(self, packet: bytes) -> None:
         """Put a packet that gets no reply on the wire (SYNC_WRITE, broadcast)."""
+        self.settle()
         self.stats.transactions += 1
         self.link.write(packet)
         self._wrote()
@@ -217,16 +287,29 @@ class Bus(abc.ABC):
         ``prefix`` holds packets that get no reply (a SYNC_WRITE of goals): sending them in the same write as the
         read request saves a USB transfer (and a scheduler wake-up) per tick; the wire carries them back to back.
         """
+        return self._collect(self._request(packet, expect, rx_bytes, fast=fast, prefix=prefix, reply_len=reply_len))
+
+    def _request(
+        self, packet: bytes, expect: Sequence[int], rx_bytes: int, *, fast: bool = False, prefix: bytes = b"",
+        reply_len: int | Mapping[int, int] | None = None,
+    ) -> _Flight:
+        """The sending half of :meth:`_exchange`: the reply's deadline counts from now."""
+        self.settle()  # a split-phase reply still on its way is collected first: it must not answer this request
         self.stats.transactions += 1 + bool(prefix)
         if self._rx:
             self._rx.clear()
         self.link.write(prefix + packet if prefix else packet)
         self._wrote()
+        deadline = self._deadline(len(prefix) + len(packet), rx_bytes, len(expect))
+        return _Flight(list(expect), deadline, fast, reply_len)
+
+    def _collect(self, flight: _Flight) -> dict[int, tuple[int, bytes]]:
+        """The receiving half of :meth:`_exchange`: one status packet per expected id, until the deadline."""
+        expect, deadline, fast, reply_len = flight.expect, flight.deadline, flight.fast, flight.reply_len
         if not expect:
             return {}
         want = set(expect)
         got: dict[int, tuple[int, bytes]] = {}
-        deadline = self._deadline(len(prefix) + len(packet), rx_bytes, len(expect))
         buf = self._rx
         start = 0
         while True:
@@ -334,6 +417,7 @@ class DynamixelBus(Bus):
 
     def broadcast_ping(self, max_id: int = 32, window_s: float = 0.05) -> dict[int, tuple[int, int]]:
         """Every motor on the bus: ``{id: (model_number, firmware)}``."""
+        self.settle()
         self.stats.transactions += 1
         self.link.write(dxl.instruction(dxl.BROADCAST_ID, dxl.PING))
         deadline = time.perf_counter() + window_s + max_id * (14 * self.link.byte_time + self.max_return_delay_s)
@@ -376,14 +460,26 @@ class DynamixelBus(Bus):
 
     def fast_sync_read(self, ids: Sequence[int], address: int, length: int, *, prefix: bytes = b"") -> SyncResult:
         """FAST_SYNC_READ: one packet for all ids (firmware v46+ on X330); falls back to SYNC_READ on failure."""
+        return self._complete(self._fast_sync_flight(ids, address, length, prefix))
+
+    def begin_fast_sync_read(self, ids: Sequence[int], address: int, length: int, *, prefix: bytes = b"") -> None:
+        """:meth:`fast_sync_read`, split phase (see :meth:`Bus.finish`)."""
+        self._begin(self._fast_sync_flight(ids, address, length, prefix))
+
+    def _fast_sync_flight(self, ids: Sequence[int], address: int, length: int, prefix: bytes) -> _Flight:
         key = (address, length, tuple(ids))
         pkt = self._fast_packets.get(key)
         if pkt is None:  # the same request goes out every tick: build it once
             params = dxl.read_params(address, length) + bytes(ids)
             pkt = self._fast_packets[key] = dxl.instruction(dxl.BROADCAST_ID, dxl.FAST_SYNC_READ, params)
         body = (4 + length) * len(ids) - 2
-        got = self._exchange(pkt, list(ids), dxl.fast_status_size([length] * len(ids)), fast=True, prefix=prefix,
-                             reply_len=body)  # fmt: skip
+        todo = list(ids)
+        flight = self._request(pkt, todo, dxl.fast_status_size([length] * len(ids)), fast=True, prefix=prefix,
+                               reply_len=body)  # fmt: skip
+        flight.then = lambda got: self._fast_sync_rest(got, todo, address, length)
+        return flight
+
+    def _fast_sync_rest(self, got: dict[int, tuple[int, bytes]], ids: list[int], address: int, length: int) -> SyncResult:
         out = SyncResult()
         if dxl.BROADCAST_ID in got:
             self._take_fast(got[dxl.BROADCAST_ID], list(ids), length, out)
@@ -414,18 +510,31 @@ class DynamixelBus(Bus):
 
     def fast_bulk_read(self, items: Sequence[tuple[int, int, int]], *, prefix: bytes = b"") -> SyncResult:
         """FAST_BULK_READ: (id, address, length) per motor, answered in one packet; no retry (callers fall back)."""
+        return self._complete(self._fast_bulk_flight(items, prefix))
+
+    def begin_fast_bulk_read(self, items: Sequence[tuple[int, int, int]], *, prefix: bytes = b"") -> None:
+        """:meth:`fast_bulk_read`, split phase (see :meth:`Bus.finish`)."""
+        self._begin(self._fast_bulk_flight(items, prefix))
+
+    def _fast_bulk_flight(self, items: Sequence[tuple[int, int, int]], prefix: bytes) -> _Flight:
         key = (0x9A, 0, tuple(items))
         pkt = self._fast_packets.get(key)  # type: ignore[arg-type]
         if pkt is None:
             params = b"".join(bytes((i,)) + dxl.read_params(a, n) for i, a, n in items)
             pkt = self._fast_packets[key] = dxl.instruction(dxl.BROADCAST_ID, dxl.FAST_BULK_READ, params)  # type: ignore[index]
         lengths = [n for _, _, n in items]
-        got = self._exchange(pkt, [i for i, _, _ in items], dxl.fast_status_size(lengths), fast=True, prefix=prefix,
-                             reply_len=sum(4 + n for n in lengths) - 2)  # fmt: skip
-        out = SyncResult()
-        if dxl.BROADCAST_ID in got:
-            self._take_fast(got[dxl.BROADCAST_ID], [i for i, _, _ in items], lengths, out)
-        return out
+        ids = [i for i, _, _ in items]
+        flight = self._request(pkt, ids, dxl.fast_status_size(lengths), fast=True, prefix=prefix,
+                               reply_len=sum(4 + n for n in lengths) - 2)  # fmt: skip
+
+        def then(got: dict[int, tuple[int, bytes]]) -> SyncResult:
+            out = SyncResult()
+            if dxl.BROADCAST_ID in got:
+                self._take_fast(got[dxl.BROADCAST_ID], ids, lengths, out)
+            return out
+
+        flight.then = then
+        return flight
 
     def bulk_read(self, items: Sequence[tuple[int, int, int]]) -> SyncResult:
         """BULK_READ: a different (address, length) per id."""
@@ -504,6 +613,9 @@ class FeetechBus(Bus):
 
     def fast_sync_read(self, ids: Sequence[int], address: int, length: int, *, prefix: bytes = b"") -> SyncResult:
         return self.sync_read(ids, address, length, prefix=prefix)
+
+    def begin_fast_sync_read(self, ids: Sequence[int], address: int, length: int, *, prefix: bytes = b"") -> None:
+        self.begin_sync_read(ids, address, length, prefix=prefix)
 
     def sync_write(self, address: int, length: int, data: Mapping[int, bytes]) -> None:
         body = b"".join(bytes((i,)) + d for i, d in data.items())

@@ -371,6 +371,10 @@ class OrcaHand(BaseHand):
             self._lost = True
             self._torque = False
             raise
+        return self._checked(state)
+
+    def _checked(self, state: MotorState) -> MotorState:
+        """The safety policies on a fresh read: stale motors, faults, temperature."""
         self._last_state_t = time.monotonic()
         if (state.age_s > self.stale.max_age_s).any():
             self._on_motors_lost(self.stale.stale(self.motor_ids, state.age_s))
@@ -487,22 +491,45 @@ class OrcaHand(BaseHand):
             self._torque = False
             raise
 
-    def command(self, pose: Any) -> Any:
+    def command(self, pose: Any, *, overlap: bool = False) -> Any:
         """The real-time tick: command ``pose`` (ROM- and limit-clamped) and read the hand back, in one bus
-        transaction (SYNC_WRITE + sync read in a single write).  Returns the measured OrcaJointPositions."""
+        transaction (SYNC_WRITE + sync read in a single write).  Returns the measured OrcaJointPositions.
+
+        ``overlap`` (the real sink's default) splits the tick so that it never waits for the wire: it collects
+        the reply to the request the previous tick sent (which crossed the wire while the rest of the pipeline
+        ran and the loop slept), runs the safety policies on it, then sends this tick's goals with the next read
+        request and returns.  The state returned was read just after the previous tick's goals went out (at
+        100 Hz, about 6 ms old instead of fresh after a ~4 ms blocking wait at 1 Mbaud); the first tick, and any
+        tick after another transaction used the wire, reads synchronously."""
         from orca.core.types import OrcaJointPositions
 
-        self._require_chain()
+        chain = self._require_chain()
         jm = self._require_map()
-        goals = None
-        if pose is not None:
-            q = self._target_array(pose)
-            if self.thermal.latched:
-                self.commands_held += 1
-            else:
-                goals = jm.to_motor(q)
-        state = self.read_state(goals)
+        if not overlap:
+            state = self.read_state(self._goals_for(pose, jm))
+        else:
+            try:
+                if chain.exchange_in_flight:
+                    state = self._checked(chain.finish_exchange())
+                else:
+                    state = self.read_state()
+                goals = self._goals_for(pose, jm)  # after this tick's checks: a thermal trip holds these goals
+                chain.begin_exchange(goals)
+            except PortLostError:
+                self._lost = True
+                self._torque = False
+                raise
         return OrcaJointPositions.from_array(jm.to_joint(state.position), model=self.model, rom="clamp")
+
+    def _goals_for(self, pose: Any, jm: JointMotorMap) -> np.ndarray | None:
+        """Motor goals for ``pose`` (None: no pose, or held while the thermal latch is set)."""
+        if pose is None:
+            return None
+        q = self._target_array(pose)
+        if self.thermal.latched:
+            self.commands_held += 1
+            return None
+        return jm.to_motor(q)
 
     def _clear_old_overheat(self) -> None:
         """An overheat error latched by an earlier run (Dynamixel keeps it until a reboot, so every later torque-on

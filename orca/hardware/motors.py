@@ -124,6 +124,8 @@ class MotorChain:
                                  dtype=np.float64)  # fmt: skip
         self._cand = np.full((self.n, 2), np.nan)  # a jumped-to (position rad, temperature) waiting for confirmation
         self._votes = np.zeros(self.n, dtype=np.int64)
+        #: the split-phase state read on the wire (see begin_exchange)
+        self._pending_read: tuple[str, int, SyncResult | None] | None = None
 
     # --- discovery -------------------------------------------------------------------------------------
     def ping_all(self, retries: int = 1) -> dict[int, tuple[int, int] | None]:
@@ -204,11 +206,49 @@ class MotorChain:
 
         ``prefix``: reply-less packets to send in the same write (see :meth:`exchange`).
         """
-        want = self.ids if ids is None else list(ids)
-        if ids is None and self._indirect_items is not None:
-            corrupt = self.bus.stats.corrupt
-            res = self.bus.fast_bulk_read(self._indirect_items, prefix=prefix)  # type: ignore[attr-defined]
-            t = time.perf_counter()
+        if self.exchange_in_flight:  # the split-phase read in flight is older: decode it first, in order
+            self.finish_exchange()
+        if ids is None:
+            return self._finish_read(self._send_read(prefix, split=False))
+        addr, length = self._block
+        want = list(ids)
+        if self.fast_read:
+            res = self.bus.fast_sync_read(want, addr, length, prefix=prefix)
+        else:
+            res = self.bus.sync_read(want, addr, length, prefix=prefix)
+        return self._decode(res, time.perf_counter())
+
+    def _send_read(self, prefix: bytes, *, split: bool) -> tuple[str, int, SyncResult | None]:
+        """Put the state read of every motor (after ``prefix``) on the wire, the indirect block where mapped:
+        (kind, the corrupt count before it, the result: None while it is in flight)."""
+        corrupt = self.bus.stats.corrupt
+        res = None
+        if self._indirect_items is not None:
+            kind, items = "indirect", self._indirect_items
+            if split:
+                self.bus.begin_fast_bulk_read(items, prefix=prefix)  # type: ignore[attr-defined]
+            else:
+                res = self.bus.fast_bulk_read(items, prefix=prefix)  # type: ignore[attr-defined]
+        else:
+            kind = "block"
+            addr, length = self._block
+            if split:
+                (self.bus.begin_fast_sync_read if self.fast_read else self.bus.begin_sync_read)(
+                    self.ids, addr, length, prefix=prefix
+                )  # fmt: skip
+            else:
+                read = self.bus.fast_sync_read if self.fast_read else self.bus.sync_read
+                res = read(self.ids, addr, length, prefix=prefix)
+        return kind, corrupt, res
+
+    def _finish_read(self, sent: tuple[str, int, SyncResult | None]) -> MotorState:
+        """Decode the read :meth:`_send_read` sent, collecting it first if it is in flight (a failed indirect read
+        falls back to the direct block, read at once)."""
+        kind, corrupt, res = sent
+        if res is None:
+            res = self.bus.finish()
+        t = time.perf_counter()
+        if kind == "indirect":
             if res.raw is not None:
                 state = self._decode_indirect(res.raw, t)
                 if state is not None:
@@ -218,15 +258,12 @@ class MotorChain:
                 self._indirect_failures += 1
                 if self._indirect_failures >= 3:
                     self._indirect_items = None  # never answered (old firmware): the direct block from now on
-            self.bus.stats.retries += 1  # the direct block below is this read's retry
-            prefix = b""  # the goals went out with the failed read
-        addr, length = self._block
-        if self.fast_read:
-            res = self.bus.fast_sync_read(want, addr, length, prefix=prefix)
-        else:
-            res = self.bus.sync_read(want, addr, length, prefix=prefix)
-        t = time.perf_counter()
-        if res.raw is not None and ids is None and self.family == "dynamixel":
+            self.bus.stats.retries += 1  # the direct block below is this read's retry (the goals went out already)
+            addr, length = self._block
+            read = self.bus.fast_sync_read if self.fast_read else self.bus.sync_read
+            res = read(self.ids, addr, length)
+            t = time.perf_counter()
+        if res.raw is not None and self.family == "dynamixel":
             state = self._decode_fast(res.raw, t)
             if state is not None:
                 return state
@@ -236,6 +273,27 @@ class MotorChain:
         """The per-tick transaction: goals (SYNC_WRITE) and the state read go out in one write."""
         prefix = self.goal_packet(goals_rad) if goals_rad is not None else b""
         return self.read_state(prefix=prefix)
+
+    # --- split phase: the tick's wire time overlaps the rest of the pipeline ---------------------------
+    def begin_exchange(self, goals_rad: np.ndarray | None) -> None:
+        """Send the goals (SYNC_WRITE) and the state read of every motor in one write and return at once;
+        :meth:`finish_exchange` collects the reply (validated and retried exactly as :meth:`exchange` does).
+        Any other transaction in between collects that reply first, so it stays this read's."""
+        if self.exchange_in_flight:
+            self.finish_exchange()
+        prefix = self.goal_packet(goals_rad) if goals_rad is not None else b""
+        self._pending_read = self._send_read(prefix, split=True)
+
+    @property
+    def exchange_in_flight(self) -> bool:
+        return self._pending_read is not None
+
+    def finish_exchange(self) -> MotorState:
+        """The state read :meth:`begin_exchange` sent."""
+        sent, self._pending_read = self._pending_read, None
+        if sent is None:
+            raise RuntimeError("MotorChain.finish_exchange() without begin_exchange()")
+        return self._finish_read(sent)
 
     def _unwrap_many(self, idx: np.ndarray, raw: np.ndarray, t: float) -> np.ndarray:
         last = self._last_raw[idx]

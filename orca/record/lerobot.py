@@ -10,9 +10,10 @@ dataset tools.  What this module adds is what a recording session needs around i
   slot it had to skip (``late_frames``), so stored timestamps and real time agree;
 * **episodes**: count and duration from options, start / save / discard-and-redo / stop from the keyboard
   (:mod:`orca.record.episodes`), an optional end on task success, environment resets between episodes;
-* **nothing lost**: every episode is finalized and committed through a journal (:mod:`orca.record.journal`),
-  so a kill at any moment leaves every finished episode loadable; the partial one is dropped, and the next run
-  rolls back an interrupted save and appends (resume);
+* **nothing lost**: the dataset folder is a symlink to a complete version; each episode is recorded and saved
+  into the next version and committed by swapping the link (:mod:`orca.record.versions`), so at every instant,
+  kills included, the folder loads with every finished episode (in LeRobot, ``lerobot-train``, orca); the next
+  run removes what an interrupted episode or save left and appends (resume);
 * **raw streams**: an MCAP of every stream of the session beside the dataset (the ``mcap`` recorder).
 """
 
@@ -111,7 +112,8 @@ class LeRobotRecorder(Recorder):
         self.phase = Phase.RESETTING
         self.done_reason = ""
         self._ds: Any = None
-        self._journal: Any = None
+        self._versions: Any = None
+        self._work: Path | None = None  # the uncommitted version the writer records into
         self._keyboard: Any = None
         self._raw: Recorder | None = None
         self._bundle_t: float | None = None
@@ -172,21 +174,27 @@ class LeRobotRecorder(Recorder):
         )
 
     def _open_dataset(self) -> None:
-        from orca.record.journal import EpisodeJournal, recover
+        from orca.record.journal import recover as recover_journal
+        from orca.record.versions import DatasetVersions
 
-        info = self.root / "meta" / "info.json"
-        if info.exists():
+        self._versions = versions = DatasetVersions(self.root)
+        undone = versions.recover()  # an episode or save a kill interrupted: its unfinished version goes
+        if versions.is_dataset():
             if not self.config.resume:
                 raise ConfigError(
                     f"a dataset already exists at {self.root}: pass recorder.resume=true to append to it, or choose "
                     "another recorder.repo_id / recorder.root"
                 )
-            if recover(self.root):
+            if versions.current() is None:  # written before versions (or a link of the user's): adopt it
+                if not self.root.is_symlink() and recover_journal(self.root):  # an older orca's interrupted save
+                    undone = True
+                versions.adopt()
+            if undone:
                 self.on_message(f"rolled back an unfinished episode left in {self.root} by an interrupted run")
             self._ds = self._resume()
             self._check_existing(self._ds.meta)
         else:
-            if self.root.exists() and any(p for p in self.root.iterdir() if p.name != "images"):
+            if self.root.is_symlink() or (self.root.exists() and any(p for p in self.root.iterdir() if p.name != "images")):
                 raise ConfigError(
                     f"{self.root} exists and is not a LeRobot dataset: choose another recorder.root or empty it"
                 )
@@ -194,7 +202,6 @@ class LeRobotRecorder(Recorder):
                 shutil.rmtree(self.root)
             self._ds = self._create()
             self._created = True
-        self._journal = EpisodeJournal(self.root)
         self.episodes_before = int(self._ds.meta.total_episodes)
 
     def _writer_kwargs(self) -> dict[str, Any]:
@@ -218,11 +225,12 @@ class LeRobotRecorder(Recorder):
         from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
         self.root.parent.mkdir(parents=True, exist_ok=True)
+        self._work = self._versions.next()  # the dataset appears at root when its first episode is committed
         return LeRobotDataset.create(
             repo_id=self.repo_id,
             fps=self.contract.fps,
             features=self.contract.features(video=self.config.video),
-            root=self.root,
+            root=self._work,
             robot_type=self.contract.robot_type,
             use_videos=self.config.video,
             **self._writer_kwargs(),
@@ -231,7 +239,8 @@ class LeRobotRecorder(Recorder):
     def _resume(self) -> Any:
         from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
-        return LeRobotDataset.resume(repo_id=self.repo_id, root=self.root, **self._writer_kwargs())
+        self._work = self._versions.next()  # a clone of the committed version: the episode is recorded into it
+        return LeRobotDataset.resume(repo_id=self.repo_id, root=self._work, **self._writer_kwargs())
 
     def _check_existing(self, meta: Any) -> None:
         """An existing dataset must have been recorded with the same contract (fps, joints, cameras)."""
@@ -296,13 +305,11 @@ class LeRobotRecorder(Recorder):
                 if self._ds.has_pending_frames():
                     self._ds.clear_episode_buffer()
                 self._ds.finalize()
-            if self.root.exists() and self._journal is not None and not self._journal.pending:
-                from orca.record.journal import recover
-
-                recover(self.root)  # staged frames of the unfinished episode (lerobot's images/ folder)
-            if self._created and self.episodes_saved == 0 and self.root.exists():
-                shutil.rmtree(self.root)  # an empty dataset would not load: leave nothing rather than a husk
+                self._ds = None
         finally:
+            if self._versions is not None:
+                self._versions.discard(self._work)  # the unsaved episode's version (the committed one stays)
+                self._work = None
             if self._keyboard is not None:
                 self._keyboard.stop()
             if self._raw is not None:
@@ -458,7 +465,7 @@ class LeRobotRecorder(Recorder):
         self._bundles_in_phase = 0
 
     def _begin_episode(self, t: float) -> None:
-        free_mb = shutil.disk_usage(self.root).free / 1e6
+        free_mb = shutil.disk_usage(self._work if self._work is not None else self.root.parent).free / 1e6
         if free_mb < self.config.min_free_mb:
             raise OrcaError(
                 f"only {free_mb:.0f} MB free on the disk of {self.root} (recorder.min_free_mb="
@@ -486,11 +493,11 @@ class LeRobotRecorder(Recorder):
             self._reset_scene(t, redo=True)
             return
         started = time.perf_counter()
-        self._journal.begin()
         try:
             self._ds.save_episode()
             self._ds.finalize()
-            self._journal.commit()
+            self._versions.commit(self._work)  # the commit point: root now links the version with this episode
+            self._work = None
         except OSError as e:
             self._abort_save()
             raise OrcaError(
@@ -517,16 +524,17 @@ class LeRobotRecorder(Recorder):
         self._reset_scene(t, redo=False)
 
     def _abort_save(self) -> None:
-        """Roll the dataset back to its last committed episode after a failed save."""
+        """Drop the failed save's version: root still links the last committed episode."""
         ds, self._ds = self._ds, None
         try:
             if ds is not None and ds.writer is not None:
                 ds.writer.cancel_pending_videos()
                 ds.writer.close_writer()
                 ds.meta._close_writer()
-        except Exception:  # noqa: BLE001 - we are already failing; the rollback below is what matters
+        except Exception:  # noqa: BLE001 - we are already failing; dropping the version below is what matters
             pass
-        self._journal.rollback()
+        self._versions.discard(self._work)
+        self._work = None
         self.phase = Phase.DONE
 
     def _reset_scene(self, t: float, *, redo: bool) -> None:

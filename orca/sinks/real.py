@@ -1,7 +1,9 @@
 """Sink ``real``: the Orcahand on its motor bus (:class:`orca.hardware.hand.OrcaHand`), at the scheduler's rate.
 
 Each tick is one SYNC_WRITE of the goals (when a fresh command came) and one sync read of positions, currents
-and temperatures.  Safety on top of the hand's own (thermal hold, fault recovery, stale-read guard): a command
+and temperatures.  With ``overlap_bus`` (the default) the tick never waits for the wire: it collects the reply to
+the request the previous tick sent, then sends its goals with the next request (see ``OrcaHand.command``), so
+the ~4 ms of wire time at 1 Mbaud overlaps the sleep between ticks instead of lengthening every tick.  Safety on top of the hand's own (thermal hold, fault recovery, stale-read guard): a command
 watchdog holds the hand where it is when no fresh command arrives for ``watchdog_s``, and shutdown (end of run,
 Ctrl-C, an error elsewhere in the pipeline) holds, then switches torque off.
 """
@@ -31,6 +33,8 @@ class RealSinkConfig(ComponentConfig):
     bus_watchdog_s: float = Field(0.1, ge=0, le=2.54, description="Dynamixel: motors stop by themselves this long "
                                   "after the host goes silent (kill -9, crash, pulled cable); 0 = off")
     fast_read: bool = Field(True, description="Dynamixel FAST_SYNC_READ (firmware v46+), with fallback")
+    overlap_bus: bool = Field(True, description="split-phase ticks: send goals + the read request at the end of a "
+                              "tick, collect the reply at the next (no wait for the wire; the state is one tick old)")
     max_current_ma: float | None = Field(None, gt=0, description="effort cap per motor (mA); null = the model's")
     move_to_neutral: bool = Field(False, description="move to the neutral pose (clamped, interpolated) at start")
     cameras: dict[str, int | str] | None = Field(
@@ -127,7 +131,7 @@ class RealSink(HandSink):
             self.commands += 1
         elif self.watchdog.expired():
             self.hand.hold()
-        state = self.hand.command(cmd)  # type: ignore[attr-defined] - goals + read in one bus transaction
+        state = self.hand.command(cmd, overlap=self.config.overlap_bus)  # type: ignore[attr-defined] - goals + read in one write
         images = {cam.name: cam.latest() for cam in self.cameras}  # the newest frame of each camera
         out: dict[str, Any] = dict(images)
         out["observation"] = Observation(state=state, action=self.last_command, time=t,

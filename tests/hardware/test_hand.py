@@ -119,6 +119,9 @@ def test_torque_on_maps_the_indirect_block_and_reads_7_bytes_per_motor(calibrate
     tx_before = emu.stats.bytes_by_instruction.get(0x9A, (0, 0))[1]
     state = hand.read_state()
     assert {k: v - before.get(k, 0) for k, v in emu.stats.by_instruction.items() if v != before.get(k, 0)} == {0x9A: 1}
+    deadline = time.monotonic() + 1.0  # the emulator's thread counts a reply's bytes just after writing them
+    while emu.stats.bytes_by_instruction[0x9A][1] == tx_before and time.monotonic() < deadline:
+        time.sleep(0.001)
     _, tx = emu.stats.bytes_by_instruction[0x9A]
     assert tx - tx_before == 8 + 17 * (4 + 7)  # this read: one packet, 7 data bytes per motor
     assert np.abs(state.position - direct.position).max() < 0.01
