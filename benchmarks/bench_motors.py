@@ -24,7 +24,11 @@ Run: ``PYTHONPATH=$PWD python benchmarks/bench_motors.py [--rounds 3 --seconds 3
 
 ``--pipeline-s 60`` instead runs the whole ``orca run sink=real`` pipeline at 100 Hz (the default synthetic source
 and keyvector retargeter, then the bus alone) and prints its rate and overruns per minute beside the bus ceiling
-(the median ``orca hand`` tick) and each node's p50/p99, i.e. what the 10 ms tick spends where.
+(the median ``orca hand`` tick) and each node's p50/p99, i.e. what the 10 ms tick spends where; each with the
+split-phase bus I/O (``sink.overlap_bus=true``, the default: the wire time overlaps the sleep between ticks) and
+with the blocking tick (``false``, what it was before), and each of those without and with ``--cpu-load N`` busy
+processes competing for the cores (full run at 60 s: about 10 min).  ``--smoke`` adds one 0.5 s pipeline run per
+mode.
 """
 
 from __future__ import annotations
@@ -172,6 +176,22 @@ PIPELINES = {
 }
 
 
+#: ``--pipeline-s``: the real sink's bus I/O, split phase (the default) and blocking (before)
+BUS_MODES = {"split phase": "sink.overlap_bus=true", "blocking": "sink.overlap_bus=false"}
+
+
+class CpuLoad:
+    """``n`` busy processes at normal priority, competing with the pipeline and the emulator for the cores."""
+
+    def __init__(self, n: int) -> None:
+        self.procs = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(n)]
+
+    def stop(self) -> None:
+        for p in self.procs:
+            p.kill()
+            p.wait()
+
+
 def run_pipeline(port: str, baud: int, seconds: float, overrides: list[str]) -> dict:
     """`orca run sink=real` at 100 Hz for ``seconds``: rate, overruns per minute, each node's p50/p99."""
     from orca.config import compose
@@ -188,22 +208,28 @@ def run_pipeline(port: str, baud: int, seconds: float, overrides: list[str]) -> 
             "tick_p50_ms": report.tick_p50_ms, "tick_p99_ms": report.tick_p99_ms, "nodes": nodes}  # fmt: skip
 
 
-def pipelines(baud: int, seconds: float) -> None:
-    ceiling = measure("orca hand", baud, 3.0)
+def pipelines(baud: int, seconds: float, cpu_load: int, pipelines: dict[str, list[str]] | None = None,
+              ceiling_s: float = 3.0) -> None:  # fmt: skip
+    ceiling = measure("orca hand", baud, ceiling_s)
     print(f"bus ceiling at {baud / 1e6:g} Mbaud (orca hand tick, median): {1e3 / ceiling['p50_ms']:.0f} Hz "
           f"(p50 {ceiling['p50_ms']:.2f} ms, p99 {ceiling['p99_ms']:.2f} ms)")
+    print(f"{seconds:g} s per row at 100 Hz; CPU load = {cpu_load} busy processes beside the pipeline and the emulator")
     print()
-    print("| pipeline | rate | overruns / min | tick p50 / p99 | " + "node p50 / p99 (ms) |")
-    print("|---|---|---|---|---|")
-    for name, overrides in PIPELINES.items():
-        emu = EmulatorProcess(baud)
-        try:
-            r = run_pipeline(emu.port, baud, seconds, overrides)
-        finally:
-            emu.finish()
-        nodes = ", ".join(f"{k} {a:.2f} / {b:.2f}" for k, (a, b) in r["nodes"].items())
-        print(f"| {name} | {r['rate_hz']:.1f} Hz | {r['overruns_per_min']:.0f} | {r['tick_p50_ms']:.2f} / "
-              f"{r['tick_p99_ms']:.2f} ms | {nodes} |", flush=True)  # fmt: skip
+    print("| pipeline | bus I/O | CPU load | rate | overruns / min | tick p50 / p99 | node p50 / p99 (ms) |")
+    print("|---|---|---|---|---|---|---|")
+    for load in sorted({0, cpu_load}):
+        for name, overrides in (pipelines or PIPELINES).items():
+            for mode, flag in BUS_MODES.items():  # interleaved, so a change in the machine's load hits both
+                emu = EmulatorProcess(baud)
+                busy = CpuLoad(load)
+                try:
+                    r = run_pipeline(emu.port, baud, seconds, [*overrides, flag])
+                finally:
+                    busy.stop()
+                    emu.finish()
+                nodes = ", ".join(f"{k} {a:.2f} / {b:.2f}" for k, (a, b) in r["nodes"].items())
+                print(f"| {name} | {mode} | {load or 'none'} | {r['rate_hz']:.1f} Hz | {r['overruns_per_min']:.0f} | "
+                      f"{r['tick_p50_ms']:.2f} / {r['tick_p99_ms']:.2f} ms | {nodes} |", flush=True)  # fmt: skip
 
 
 DRIVERS = {"orca chain": run_orca_chain, "orca hand": run_orca_hand, "orca_core 0.12.0": run_orca_core}
@@ -236,6 +262,8 @@ def main() -> None:
     ap.add_argument("--pipeline-s", type=float, default=0.0,
                     help="instead: run `orca run sink=real` at 100 Hz this long per pipeline (overruns per minute "
                          "beside the bus ceiling) at the first --bauds rate")  # fmt: skip
+    ap.add_argument("--cpu-load", type=int, default=2, help="--pipeline-s: also run each row beside this many busy "
+                    "processes (0 = only without)")  # fmt: skip
     args = ap.parse_args()
     if args.smoke:
         sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -248,7 +276,7 @@ def main() -> None:
         from _machine import machine
 
         print(machine())
-        pipelines(bauds[0], args.pipeline_s)
+        pipelines(bauds[0], args.pipeline_s, args.cpu_load)
         return
     drivers = args.drivers.split(",")
     results: dict[tuple[int, str], list[dict]] = {}
@@ -292,6 +320,9 @@ def main() -> None:
 
     if args.plot:
         plot(results, bauds, drivers, Path(args.plot))
+    if args.smoke:  # the pipeline mode too, tiny
+        print()
+        pipelines(bauds[0], 0.5, 0, {"bus only": PIPELINES["bus only (poses, no retargeter)"]}, ceiling_s=0.2)
 
 
 def plot(results: dict, bauds: list[int], drivers: list[str], path: Path) -> None:

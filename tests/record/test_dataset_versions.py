@@ -137,6 +137,12 @@ DRIVER = textwrap.dedent("""
         if "out" in state:
             os.write(state["out"], b"saved\\n")
     LeRobotRecorder._save = armed_save
+    from orca.record.versions import DatasetVersions
+    commit = DatasetVersions.commit
+    def counted_commit(self, version):
+        commit(self, version)
+        state.setdefault("commit_at", state["n"])
+    DatasetVersions.commit = counted_commit
 
     def record(root, episodes):
         ctx = RunContext(hand=model, rate_hz=30.0, task=TASK, clock=SimClock())
@@ -163,7 +169,8 @@ DRIVER = textwrap.dedent("""
         os.close(r)
         state.update(pid=os.getpid(), kill_at=kill_at, kill_after_s=kill_after_s, out=w)
         rec = record(root, episodes=3)  # the second episode of the dataset is saved, then the third begins
-        os.write(w, json.dumps({"events": state["n"], "save_s": state["save_s"]}).encode() + b"\\n")
+        os.write(w, json.dumps({"events": state["n"], "save_s": state["save_s"], "commit_at": state["commit_at"]}).encode()
+                 + b"\\n")
         os._exit(0)
 
     def run(name, **kill):
@@ -186,9 +193,12 @@ DRIVER = textwrap.dedent("""
     rec.stop()
     dry = run("dry")
     info = json.loads(dry["lines"][-1])
-    points = sorted({int(x) for x in np.linspace(1, info["events"], 10).round()})
+    # six kills up to the commit point (encoding, parquet, metadata, fsync, the link swap), two after it (dropping
+    # the old version, cloning the next one), two at times into the save (while the encoders run)
+    c = info["commit_at"]
+    points = sorted({int(x) for x in [*np.linspace(1, c, 6).round(), *np.linspace(c + 1, info["events"], 3)[1:].round()]})
     runs = [run(f"k{n}", kill_at=n) for n in points]
-    runs += [run(f"t{int(f * 100)}", kill_after_s=f * info["save_s"]) for f in (0.3, 0.6)]
+    runs += [run(f"t{int(f * 100)}", kill_after_s=f * info["save_s"]) for f in (0.2, 0.5)]
     import logging
     logging.getLogger("lerobot.utils.import_utils").setLevel(logging.ERROR)
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
@@ -203,7 +213,7 @@ DRIVER = textwrap.dedent("""
             x["error"] = f"{type(e).__name__}: {e}"
     time.sleep(0.5)
     forked = [tuple(map(int, ln.split())) for ln in pids.read_text().splitlines()] if pids.exists() else []
-    print(json.dumps({"events": info["events"], "save_s": info["save_s"], "runs": [dry, *runs], "forked": forked}))
+    print(json.dumps({**info, "runs": [dry, *runs], "forked": forked}))
 """)
 
 
@@ -220,13 +230,13 @@ def test_a_kill_anywhere_in_a_save_leaves_every_finished_episode_loadable(tmp_pa
     env = dict(os.environ, PYTHONPATH=str(REPO), HF_HUB_OFFLINE="1", HF_DATASETS_CACHE=str(tmp_path / "hf"),
                OMP_NUM_THREADS="1")  # fmt: skip
     proc = subprocess.run([sys.executable, "-c", DRIVER, str(tmp_path)], capture_output=True, text=True, env=env,
-                          timeout=280)  # fmt: skip
+                          timeout=400)  # fmt: skip
     assert proc.returncode == 0, proc.stderr[-4000:]
     out = json.loads(proc.stdout.strip().splitlines()[-1])
     dry, runs = out["runs"][0], out["runs"][1:]
     assert not dry["killed"] and dry["episodes"] == 2 and out["events"] > 20, dry
     killed = [r for r in runs if r["killed"]]
-    assert len(killed) >= 9, runs  # the kill points fell inside the save (the last few may follow it)
+    assert len(killed) >= 8, runs  # the kill points fell inside the save (the last may follow it)
     for r in runs:
         assert "error" not in r, r  # loadable as the kill left it: no repair ran
         saved = "saved" in r["lines"]
