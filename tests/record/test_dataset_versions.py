@@ -168,6 +168,7 @@ DRIVER = textwrap.dedent("""
         r, w = out
         os.close(r)
         state.update(pid=os.getpid(), kill_at=kill_at, kill_after_s=kill_after_s, out=w)
+        state.pop("commit_at", None)  # the base recording's, in the parent
         rec = record(root, episodes=3)  # the second episode of the dataset is saved, then the third begins
         os.write(w, json.dumps({"events": state["n"], "save_s": state["save_s"], "commit_at": state["commit_at"]}).encode()
                  + b"\\n")
