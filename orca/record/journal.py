@@ -1,4 +1,8 @@
-"""Crash safety for a LeRobot dataset being written: each episode is saved as one transaction.
+"""The per-episode journal of earlier orca releases: rolls back a save they left interrupted.
+
+The recorder now saves each episode into a new version of the dataset and swaps a symlink
+(:mod:`orca.record.versions`), which keeps the dataset loadable at every instant; this module stays so that a
+dataset folder an older release left mid-save is rolled back before it is adopted.  How that release worked:
 
 LeRobot's v3 writer keeps parquet files open until ``finalize()`` (no footer, so unreadable if the process dies)
 and rewrites ``info.json``/``stats.json``/``tasks.parquet`` in place.  The recorder therefore finalizes after every
