@@ -209,6 +209,14 @@ class Bus(abc.ABC):
             pkt = self._sync_read_packet(todo, address, length)
             got = self._exchange(pkt, todo, len(todo) * self._status_size(length), reply_len=length)
 
+    @abc.abstractmethod
+    def fast_sync_read(self, ids: Sequence[int], address: int, length: int, *, prefix: bytes = b"") -> SyncResult:
+        """The family's fastest read of one block from every id (Dynamixel FAST_SYNC_READ, else SYNC_READ)."""
+
+    @abc.abstractmethod
+    def begin_fast_sync_read(self, ids: Sequence[int], address: int, length: int, *, prefix: bytes = b"") -> None:
+        """:meth:`fast_sync_read`, split phase."""
+
     # --- split phase -----------------------------------------------------------------------------------
     @property
     def in_flight(self) -> bool:
