@@ -194,3 +194,28 @@ def test_resume_refuses_a_dataset_recorded_differently(hand_model, tmp_path):
     cfg = LeRobotRecorder.Config(root=str(tmp_path / "ds"), raw_mcap=False, keyboard=False, resume=False)
     with pytest.raises(ConfigError, match="already exists"):
         LeRobotRecorder(cfg, RunContext(hand=hand_model, rate_hz=30.0, task=TASK, clock=SimClock())).start()
+
+
+def test_a_plain_dataset_folder_from_an_older_release_is_adopted_and_appended_to(hand_model, tmp_path):
+    import shutil
+
+    root = tmp_path / "ds"
+    rec, ctx = _recorder(hand_model, root, num_episodes=1)
+    rec.start()
+    _feed(rec, ctx, hand_model, 20)
+    rec.stop()
+    assert root.is_symlink() and load_dataset(root)["episodes"] == 1
+    # what an older orca left: the dataset itself at root, no versions
+    plain = tmp_path / "plain"
+    shutil.copytree(root.resolve(), plain)
+    root.unlink()
+    shutil.rmtree(tmp_path / "ds.versions")
+    plain.rename(root)
+    rec, ctx = _recorder(hand_model, root, num_episodes=1)
+    rec.start()
+    assert root.is_symlink()  # adopted before the first episode
+    _feed(rec, ctx, hand_model, 20)
+    rec.stop()
+    info = load_dataset(root)
+    assert info["episodes"] == 2 and info["lengths"] == [15, 15]
+    assert sorted(p.name for p in (tmp_path / "ds.versions").iterdir()) == ["v000001"]
