@@ -81,6 +81,15 @@ def clone(src: Path, dst: Path) -> None:
             shutil.copy2(s, d)
 
 
+def drop_scratch(version: Path) -> None:
+    """Remove LeRobot's staging of the saved episode's frames (``images/``, encoded by now) and any encoder scratch
+    folder (``tmp*/`` holding only .mp4): not part of a finished dataset."""
+    shutil.rmtree(version / "images", ignore_errors=True)
+    for scratch in version.glob("tmp*"):
+        if scratch.is_dir() and all(p.is_file() and p.suffix == ".mp4" for p in scratch.iterdir()):
+            shutil.rmtree(scratch, ignore_errors=True)
+
+
 class DatasetVersions:
     """The versions of the dataset at ``root`` (see the module docstring)."""
 
@@ -181,6 +190,7 @@ class DatasetVersions:
 
     def commit(self, version: Path) -> None:
         """Make ``version`` durable, point ``root`` at it (the commit point: one rename), drop the older ones."""
+        drop_scratch(version)
         self._sync_new(version)
         self._point_to(version)
         for p in self._versions().values():

@@ -68,6 +68,7 @@ def test_a_save_goes_to_a_new_version_and_commits_by_swapping_the_link(tmp_path)
     assert _tree(root) == before  # nothing of the unfinished save is visible at root
     v.commit(work)
     assert json.loads((root / "meta/info.json").read_text())["total_episodes"] == 2
+    assert not (root / "images").exists()  # LeRobot's staging of the saved episode is not part of the version
     assert not first.exists() and sorted(p.name for p in v.store.iterdir()) == [
         "v000002"
     ]
