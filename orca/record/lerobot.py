@@ -520,7 +520,16 @@ class LeRobotRecorder(Recorder):
             self._ds = None
             self._finish(f"{self.episodes_saved} episode(s) recorded")
             return
-        self._ds = self._resume()
+        try:
+            self._ds = self._resume()
+        except OSError as e:  # the next episode's version could not be made (a full disk): this one is safe
+            self._versions.discard(self._work)
+            self._work = None
+            self.phase = Phase.DONE
+            raise OrcaError(
+                f"preparing episode {index + 1} in {self.root} failed ({e.strerror or e}): free disk space; the "
+                f"{index + 1} saved episode(s) are intact"
+            ) from None
         self._reset_scene(t, redo=False)
 
     def _abort_save(self) -> None:
