@@ -188,7 +188,8 @@ class Bus(abc.ABC):
         flight.then = lambda got: self._sync_read_rest(got, todo, address, length)
         return flight
 
-    def _sync_read_rest(self, got: dict[int, tuple[int, bytes]], ids: list[int], address: int, length: int) -> SyncResult:
+    def _sync_read_rest(self, got: dict[int, tuple[int, bytes]], ids: list[int], address: int,
+                        length: int) -> SyncResult:  # fmt: skip
         out = SyncResult()
         todo = ids
         attempt = 0
@@ -487,7 +488,8 @@ class DynamixelBus(Bus):
         flight.then = lambda got: self._fast_sync_rest(got, todo, address, length)
         return flight
 
-    def _fast_sync_rest(self, got: dict[int, tuple[int, bytes]], ids: list[int], address: int, length: int) -> SyncResult:
+    def _fast_sync_rest(self, got: dict[int, tuple[int, bytes]], ids: list[int], address: int,
+                        length: int) -> SyncResult:  # fmt: skip
         out = SyncResult()
         if dxl.BROADCAST_ID in got:
             self._take_fast(got[dxl.BROADCAST_ID], list(ids), length, out)

@@ -64,9 +64,7 @@ def clone(src: Path, dst: Path) -> None:
     for dirpath, dirnames, filenames in os.walk(src):
         rel = Path(dirpath).relative_to(src)
         if rel == Path("."):
-            dirnames[:] = [
-                d for d in dirnames if d != "images" and not d.startswith("tmp")
-            ]
+            dirnames[:] = [d for d in dirnames if d != "images" and not d.startswith("tmp")]
         out = dst / rel
         out.mkdir(exist_ok=True)
         link = rel.parts[:1] and rel.parts[0] in LINKED_DIRS
@@ -101,11 +99,7 @@ class DatasetVersions:
     def _versions(self) -> dict[int, Path]:
         if not self.store.is_dir():
             return {}
-        return {
-            int(m.group(1)): p
-            for p in self.store.iterdir()
-            if (m := _NAME.match(p.name)) and p.is_dir()
-        }
+        return {int(m.group(1)): p for p in self.store.iterdir() if (m := _NAME.match(p.name)) and p.is_dir()}
 
     def current(self) -> Path | None:
         """The committed version ``root`` points to (None: no dataset, or not one of ours)."""
@@ -125,14 +119,8 @@ class DatasetVersions:
         """Remove what an interrupted episode or save left (unfinished versions, temporary links); True if any.
         Finishes an adoption cut between its two renames."""
         adopted = self.store / f"v{ADOPTED:06d}"
-        if (
-            not os.path.lexists(self.root)
-            and adopted.is_dir()
-            and (adopted / "meta" / "info.json").is_file()
-        ):
-            self._point_to(
-                adopted
-            )  # the adoption's fallback died between moving the folder and linking it
+        if not os.path.lexists(self.root) and adopted.is_dir() and (adopted / "meta" / "info.json").is_file():
+            self._point_to(adopted)  # the adoption's fallback died between moving the folder and linking it
         keep = self.current()
         undone = False
         for p in self._versions().values():
@@ -157,23 +145,17 @@ class DatasetVersions:
             shutil.rmtree(version)
         clone(self.root.resolve(), version)
         self._sync_new(version)
-        if (
-            self.root.is_symlink()
-        ):  # the user's own link to a dataset elsewhere: theirs stays untouched
+        if self.root.is_symlink():  # the user's own link to a dataset elsewhere: theirs stays untouched
             self._point_to(version)
             return
         old = self.root.parent / f".{self.root.name}.adopted.tmp"
         link = self._make_link(version)
-        if _exchange(
-            link, self.root
-        ):  # root is our link, `link` holds the old folder: one atomic step
+        if _exchange(link, self.root):  # root is our link, `link` holds the old folder: one atomic step
             _fsync(self.root.parent, directory=True)
             shutil.rmtree(link, ignore_errors=True)
             return
         link.unlink()
-        os.rename(
-            self.root, old
-        )  # a kill right here: recover() links v000000, which is complete
+        os.rename(self.root, old)  # a kill right here: recover() links v000000, which is complete
         self._point_to(version)
         shutil.rmtree(old, ignore_errors=True)
 
@@ -209,9 +191,7 @@ class DatasetVersions:
         link = self.root.parent / f".{self.root.name}.link.tmp"
         if os.path.lexists(link):
             link.unlink()
-        os.symlink(
-            Path(self.store.name) / version.name, link
-        )  # relative: the parent folder may move
+        os.symlink(Path(self.store.name) / version.name, link)  # relative: the parent folder may move
         return link
 
     def _point_to(self, version: Path) -> None:

@@ -35,9 +35,7 @@ def _wait(cond, timeout: float = 2.0) -> None:
         time.sleep(0.002)
 
 
-def test_each_tick_sends_its_goals_then_the_next_request_and_returns_the_previous_reply(
-    calibrated,
-):
+def test_each_tick_sends_its_goals_then_the_next_request_and_returns_the_previous_reply(calibrated):
     emu, path = calibrated("dynamixel")
     hand = OrcaHand(hand="dynamixel", port=emu.port, calibration_path=path)
     hand.connect()
@@ -47,10 +45,7 @@ def test_each_tick_sends_its_goals_then_the_next_request_and_returns_the_previou
     request = dxl.instruction(dxl.BROADCAST_ID, dxl.FAST_BULK_READ,
                               b"".join(bytes((i,)) + dxl.read_params(a, n) for i, a, n in chain._indirect_items))  # fmt: skip
     q0 = hand.get_joint_positions_array()
-    poses = [
-        np.clip(q0 + 0.02 * (k + 1), hand.model.lower, hand.model.upper)
-        for k in range(4)
-    ]
+    poses = [np.clip(q0 + 0.02 * (k + 1), hand.model.lower, hand.model.upper) for k in range(4)]
     writes = _record_writes(hand.bus.link)
 
     # tick 1: nothing in flight yet, so it reads at once; then its goals and the next request leave in one write
@@ -58,21 +53,15 @@ def test_each_tick_sends_its_goals_then_the_next_request_and_returns_the_previou
     goals0 = hand.map.to_motor(poses[0])
     assert writes == [request, chain._goal_packet(goals0) + request]
     assert chain.exchange_in_flight
-    _wait(
-        lambda: all(
-            emu.motor(i).get("Goal_Position") == chain.raw_ticks(i, g)
-            for i, g in zip(chain.ids, goals0, strict=True)
-        )
-    )
+    _wait(lambda: all(emu.motor(i).get("Goal_Position") == chain.raw_ticks(i, g)
+                      for i, g in zip(chain.ids, goals0, strict=True)))  # fmt: skip
 
     # tick 2: one write (its goals + the next request); the reply it returns is the one tick 1 asked for
     writes.clear()
     n_reads = emu.stats.by_instruction[dxl.FAST_BULK_READ]
     hand.command(poses[1], overlap=True)
     assert writes == [chain._goal_packet(hand.map.to_motor(poses[1])) + request]
-    _wait(
-        lambda: emu.stats.by_instruction[dxl.FAST_BULK_READ] == n_reads + 1
-    )  # tick 2's request was answered...
+    _wait(lambda: emu.stats.by_instruction[dxl.FAST_BULK_READ] == n_reads + 1)  # tick 2's request was answered...
     base = float(hand.chain.last.temperature_c[chain.index[5]])
     emu.set_temperature(5, base + 5.0)  # ...before motor 5 warmed up
 
@@ -85,21 +74,13 @@ def test_each_tick_sends_its_goals_then_the_next_request_and_returns_the_previou
     # a transaction while a reply is in flight collects that reply first (kept for the next tick) and gets its own
     writes.clear()
     temps = chain.read_register("Present_Temperature")
-    assert (
-        temps[5] == int(base + 5.0) and len(temps) == 17
-    )  # the register's own reply, not the fast read's
-    assert (
-        writes[0].startswith(b"\xff\xff\xfd\x00\xfe") and writes[0][7] == dxl.SYNC_READ
-    )
+    assert temps[5] == int(base + 5.0) and len(temps) == 17  # the register's own reply, not the fast read's
+    assert writes[0].startswith(b"\xff\xff\xfd\x00\xfe") and writes[0][7] == dxl.SYNC_READ
     assert chain.exchange_in_flight  # the settled reply still waits for its tick
     before = hand.bus.stats.rejected
     hand.command(None, overlap=True)  # no fresh command: the next request without goals
     assert writes[1:] == [request] and hand.bus.stats.rejected == before
-    assert (
-        hand.bus.stats.timeouts == 0
-        and hand.bus.stats.corrupt == 0
-        and chain.implausible == 0
-    )
+    assert hand.bus.stats.timeouts == 0 and hand.bus.stats.corrupt == 0 and chain.implausible == 0
 
     # a blocking read (hold, a script's read_state) decodes the older in-flight reply first, then its own
     hand.hold()
@@ -117,9 +98,7 @@ def test_feetech_split_read_and_an_interleaved_ping(ft_emu):
     assert bus.ping(3) is not None  # collects the sync read's replies first, then pings
     res = bus.finish()
     assert sorted(res.data) == IDS and all(len(d) == 15 for d in res.data.values())
-    assert writes[0] == ft.instruction(
-        ft.BROADCAST_ID, ft.SYNC_READ, bytes((56, 15)) + bytes(IDS)
-    )
+    assert writes[0] == ft.instruction(ft.BROADCAST_ID, ft.SYNC_READ, bytes((56, 15)) + bytes(IDS))
     assert writes[1] == ft.instruction(3, ft.PING, b"")
     assert bus.stats.rejected == 0 and bus.stats.timeouts == 0 and not bus.in_flight
     bus.close()

@@ -28,50 +28,31 @@ def _dataset(root: Path, episodes: int = 1) -> None:
 
 
 def _tree(root: Path) -> dict[str, bytes]:
-    return {
-        p.relative_to(root).as_posix(): p.read_bytes()
-        for p in sorted(root.rglob("*"))
-        if p.is_file()
-    }
+    return {p.relative_to(root).as_posix(): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
 
 
 def test_a_save_goes_to_a_new_version_and_commits_by_swapping_the_link(tmp_path):
     root = tmp_path / "ds"
     v = DatasetVersions(root)
     first = v.next()
-    assert not first.exists() and not os.path.lexists(
-        root
-    )  # no dataset yet: LeRobotDataset.create makes it
+    assert not first.exists() and not os.path.lexists(root)  # no dataset yet: LeRobotDataset.create makes it
     _dataset(first)
     v.commit(first)
-    assert (
-        root.is_symlink()
-        and os.readlink(root) == "ds.versions/v000001"
-        and v.current() == first
-    )
+    assert root.is_symlink() and os.readlink(root) == "ds.versions/v000001" and v.current() == first
     before = _tree(root)
 
     work = v.next()  # the next episode is recorded into a clone
     data = "data/chunk-000/file-000.parquet"
-    assert (
-        os.stat(work / data).st_ino == os.stat(first / data).st_ino
-    )  # data and videos: hard links
-    assert (
-        os.stat(work / "meta/info.json").st_ino
-        != os.stat(first / "meta/info.json").st_ino
-    )  # meta: a copy
-    (work / "meta" / "info.json").write_text(
-        json.dumps({"total_episodes": 2})
-    )  # rewritten in place, as LeRobot does
+    assert os.stat(work / data).st_ino == os.stat(first / data).st_ino  # data and videos: hard links
+    assert os.stat(work / "meta/info.json").st_ino != os.stat(first / "meta/info.json").st_ino  # meta: a copy
+    (work / "meta" / "info.json").write_text(json.dumps({"total_episodes": 2}))  # rewritten in place, as LeRobot does
     (work / "data" / "chunk-000" / "file-001.parquet").write_bytes(b"partial")
     (work / "images").mkdir()
     assert _tree(root) == before  # nothing of the unfinished save is visible at root
     v.commit(work)
     assert json.loads((root / "meta/info.json").read_text())["total_episodes"] == 2
     assert not (root / "images").exists()  # LeRobot's staging of the saved episode is not part of the version
-    assert not first.exists() and sorted(p.name for p in v.store.iterdir()) == [
-        "v000002"
-    ]
+    assert not first.exists() and sorted(p.name for p in v.store.iterdir()) == ["v000002"]
 
 
 def test_recover_drops_what_a_kill_left_and_keeps_the_committed_version(tmp_path):
@@ -82,24 +63,14 @@ def test_recover_drops_what_a_kill_left_and_keeps_the_committed_version(tmp_path
     v.commit(first)
     work = v.next()
     (work / "data" / "chunk-000" / "file-001.parquet").write_bytes(b"partial")
-    (tmp_path / ".ds.link.tmp").symlink_to(
-        "ds.versions/v000002"
-    )  # a kill between making the link and the swap
+    (tmp_path / ".ds.link.tmp").symlink_to("ds.versions/v000002")  # a kill between making the link and the swap
     assert v.recover()
-    assert (
-        v.current() == first
-        and not work.exists()
-        and not os.path.lexists(tmp_path / ".ds.link.tmp")
-    )
+    assert v.current() == first and not work.exists() and not os.path.lexists(tmp_path / ".ds.link.tmp")
     assert not v.recover()  # nothing more to undo
 
-    fresh = DatasetVersions(
-        tmp_path / "new"
-    )  # killed before its first episode was committed: nothing remains
+    fresh = DatasetVersions(tmp_path / "new")  # killed before its first episode was committed: nothing remains
     _dataset(fresh.next())
-    assert (
-        fresh.recover() and not fresh.store.exists() and not os.path.lexists(fresh.root)
-    )
+    assert fresh.recover() and not fresh.store.exists() and not os.path.lexists(fresh.root)
 
 
 @pytest.mark.parametrize("exchange", [True, False], ids=["renameat2", "two-renames"])
@@ -111,18 +82,12 @@ def test_a_plain_dataset_folder_is_adopted(tmp_path, monkeypatch, exchange):
         monkeypatch.setattr(versions_mod, "_exchange", lambda a, b: False)
     v = DatasetVersions(root)
     v.adopt()
-    assert (
-        root.is_symlink()
-        and v.current() == v.store / "v000000"
-        and _tree(root) == before
-    )
+    assert root.is_symlink() and v.current() == v.store / "v000000" and _tree(root) == before
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
 
     # the fallback cut between its two renames: the name is missing for an instant; recover links it again
     os.unlink(root)
-    assert (
-        not v.recover() and v.current() == v.store / "v000000" and _tree(root) == before
-    )
+    assert not v.recover() and v.current() == v.store / "v000000" and _tree(root) == before
 
 
 def test_a_link_of_the_users_own_is_adopted_and_its_target_left_alone(tmp_path):
@@ -132,11 +97,7 @@ def test_a_link_of_the_users_own_is_adopted_and_its_target_left_alone(tmp_path):
     (tmp_path / "ds").symlink_to(elsewhere)
     v = DatasetVersions(tmp_path / "ds")
     v.adopt()
-    assert (
-        v.current() == v.store / "v000000"
-        and _tree(v.root) == before
-        and _tree(elsewhere) == before
-    )
+    assert v.current() == v.store / "v000000" and _tree(v.root) == before and _tree(elsewhere) == before
 
 
 #: Runs in its own process: records one episode, then for each kill point forks a recorder that appends a second
@@ -210,8 +171,8 @@ DRIVER = textwrap.dedent("""
         state.update(pid=os.getpid(), kill_at=kill_at, kill_after_s=kill_after_s, out=w)
         state.pop("commit_at", None)  # the base recording's, in the parent
         rec = record(root, episodes=3)  # the second episode of the dataset is saved, then the third begins
-        os.write(w, json.dumps({"events": state["n"], "save_s": state["save_s"], "commit_at": state["commit_at"]}).encode()
-                 + b"\\n")
+        info = {"events": state["n"], "save_s": state["save_s"], "commit_at": state["commit_at"]}
+        os.write(w, json.dumps(info).encode() + b"\\n")
         os._exit(0)
 
     def run(name, **kill):
@@ -237,7 +198,7 @@ DRIVER = textwrap.dedent("""
     # six kills up to the commit point (encoding, parquet, metadata, fsync, the link swap), two after it (dropping
     # the old version, cloning the next one), two at times into the save (while the encoders run)
     c = info["commit_at"]
-    points = sorted({int(x) for x in [*np.linspace(1, c, 6).round(), *np.linspace(c + 1, info["events"], 3)[1:].round()]})
+    points = sorted({int(x) for x in [*np.linspace(1, c, 6), *np.linspace(c + 1, info["events"], 3)[1:]]})
     runs = [run(f"k{n}", kill_at=n) for n in points]
     runs += [run(f"t{int(f * 100)}", kill_after_s=f * info["save_s"]) for f in (0.2, 0.5)]
     import logging
@@ -266,38 +227,26 @@ def _alive(pid: int) -> bool:
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(
-    not sys.platform.startswith("linux"), reason="fork, PR_SET_PDEATHSIG"
-)
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="fork, PR_SET_PDEATHSIG")
 def test_a_kill_anywhere_in_a_save_leaves_every_finished_episode_loadable(tmp_path):
     env = dict(os.environ, PYTHONPATH=str(REPO), HF_HUB_OFFLINE="1", HF_DATASETS_CACHE=str(tmp_path / "hf"),
                OMP_NUM_THREADS="1")  # fmt: skip
-    proc = subprocess.run([sys.executable, "-c", DRIVER, str(tmp_path)], check=False, capture_output=True, text=True, env=env,
-                          timeout=400)  # fmt: skip
+    proc = subprocess.run([sys.executable, "-c", DRIVER, str(tmp_path)], check=False, capture_output=True, text=True,
+                          env=env, timeout=400)  # fmt: skip
     assert proc.returncode == 0, proc.stderr[-4000:]
     out = json.loads(proc.stdout.strip().splitlines()[-1])
     dry, runs = out["runs"][0], out["runs"][1:]
     assert not dry["killed"] and dry["episodes"] == 2 and out["events"] > 20, dry
     killed = [r for r in runs if r["killed"]]
-    assert len(killed) >= 8, (
-        runs
-    )  # the kill points fell inside the save (the last may follow it)
+    assert len(killed) >= 8, runs  # the kill points fell inside the save (the last may follow it)
     for r in runs:
         assert "error" not in r, r  # loadable as the kill left it: no repair ran
         saved = "saved" in r["lines"]
-        assert r["episodes"] == (2 if saved else r["episodes"]) and r["episodes"] in (
-            1,
-            2,
-        ), r
+        assert r["episodes"] == (2 if saved else r["episodes"]) and r["episodes"] in (1, 2), r
         assert r["lengths"] == [15] * r["episodes"], r
-    assert {r["episodes"] for r in runs} == {
-        1,
-        2,
-    }  # kills before and after the commit point were both hit
+    assert {r["episodes"] for r in runs} == {1, 2}  # kills before and after the commit point were both hit
     # the forked encoder workers of the killed recorders died with them
     children = {pid for pid, _ in out["forked"]}
     grandchildren = [pid for pid, parent in out["forked"] if parent in children]
-    assert grandchildren, (
-        "the two cameras were expected to be encoded in worker processes"
-    )
+    assert grandchildren, "the two cameras were expected to be encoded in worker processes"
     assert [pid for pid in grandchildren if _alive(pid)] == []
