@@ -227,7 +227,7 @@ def _alive(pid: int) -> bool:
 
 
 @pytest.mark.slow
-@pytest.mark.timeout(450)  # ~1 min on two free cores; 3 min on this loaded 2-core machine (ten recordings, ten loads)
+@pytest.mark.timeout(450)  # ten recordings and eleven loads: 3 min on a 2-core machine at load average 10
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="fork, PR_SET_PDEATHSIG")
 def test_a_kill_anywhere_in_a_save_leaves_every_finished_episode_loadable(tmp_path):
     env = dict(os.environ, PYTHONPATH=str(REPO), HF_HUB_OFFLINE="1", HF_DATASETS_CACHE=str(tmp_path / "hf"),
