@@ -184,7 +184,8 @@ class CpuLoad:
     """``n`` busy processes at normal priority, competing with the pipeline and the emulator for the cores."""
 
     def __init__(self, n: int) -> None:
-        self.procs = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(n)]
+        spin = "import os\nparent = os.getppid()\nwhile os.getppid() == parent: pass"  # ends if the benchmark dies
+        self.procs = [subprocess.Popen([sys.executable, "-c", spin]) for _ in range(n)]
 
     def stop(self) -> None:
         for p in self.procs:
