@@ -82,6 +82,21 @@ class HardwareOptions:
     bus_watchdog_s: float = 0.0
 
 
+@dataclass(frozen=True)
+class OptionNames:
+    """How the caller spells the hand's settings, so a hint names what to type where the user is: the Python
+    API's keywords by default; :data:`CLI_OPTIONS` for the hardware commands, :data:`SINK_OPTIONS` for sink=real."""
+
+    port: str = "port=<device>"
+    calibration: str = "calibration_path=<file>"
+
+
+#: the hardware commands (`orca calibrate/doctor/tension/stress`)
+CLI_OPTIONS = OptionNames(port="--port <device>", calibration="--calibration <file>")
+#: `orca run/record sink=real`
+SINK_OPTIONS = OptionNames(port="sink.port=<device>", calibration="sink.calibration_path=<file>")
+
+
 _OPEN_HANDS: weakref.WeakSet[OrcaHand] = weakref.WeakSet()
 
 
@@ -114,8 +129,11 @@ class OrcaHand(BaseHand):
         baudrate: int | None = None,
         calibration_path: str | Path | None = None,
         options: HardwareOptions | None = None,
+        option_names: OptionNames | None = None,
     ) -> None:
         super().__init__(model, hand=hand or "dynamixel", side=side)
+        #: how hints name the port and calibration settings (the caller's spelling)
+        self.option_names = option_names or OptionNames()
         self._detect_family = model is None and hand is None
         self._detect_baud = baudrate is None
         self._explicit_calibration = calibration_path is not None
@@ -186,7 +204,7 @@ class OrcaHand(BaseHand):
             return self.port
         from orca.hardware.detect import choose_port, list_ports
 
-        choice = choose_port(list_ports(), self.model.family)
+        choice = choose_port(list_ports(), self.model.family, option=self.option_names.port)
         log.info("using %s (%s)", choice.device, choice.reason)
         return choice.device
 
@@ -257,8 +275,8 @@ class OrcaHand(BaseHand):
         why = data.matches(self.model)
         if why:
             raise CalibrationFileError(
-                f"calibration file {path} does not belong to this hand: {why}; pass calibration_path= for this "
-                "hand or run `orca calibrate`"
+                f"calibration file {path} does not belong to this hand: {why}; pass "
+                f"{self.option_names.calibration} for this hand or run `orca calibrate`"
             )
         if self.model.family == "feetech" and self.chain is not None:
             self._check_homing_offsets(data)
@@ -353,6 +371,10 @@ class OrcaHand(BaseHand):
             self._lost = True
             self._torque = False
             raise
+        return self._checked(state)
+
+    def _checked(self, state: MotorState) -> MotorState:
+        """The safety policies on a fresh read: stale motors, faults, temperature."""
         self._last_state_t = time.monotonic()
         if (state.age_s > self.stale.max_age_s).any():
             self._on_motors_lost(self.stale.stale(self.motor_ids, state.age_s))
@@ -469,22 +491,45 @@ class OrcaHand(BaseHand):
             self._torque = False
             raise
 
-    def command(self, pose: Any) -> Any:
+    def command(self, pose: Any, *, overlap: bool = False) -> Any:
         """The real-time tick: command ``pose`` (ROM- and limit-clamped) and read the hand back, in one bus
-        transaction (SYNC_WRITE + sync read in a single write).  Returns the measured OrcaJointPositions."""
+        transaction (SYNC_WRITE + sync read in a single write).  Returns the measured OrcaJointPositions.
+
+        ``overlap`` (the real sink's default) splits the tick so that it never waits for the wire: it collects
+        the reply to the request the previous tick sent (which crossed the wire while the rest of the pipeline
+        ran and the loop slept), runs the safety policies on it, then sends this tick's goals with the next read
+        request and returns.  The state returned was read just after the previous tick's goals went out (at
+        100 Hz, about 6 ms old instead of fresh after a ~4 ms blocking wait at 1 Mbaud); the first tick, and any
+        tick after another transaction used the wire, reads synchronously."""
         from orca.core.types import OrcaJointPositions
 
-        self._require_chain()
+        chain = self._require_chain()
         jm = self._require_map()
-        goals = None
-        if pose is not None:
-            q = self._target_array(pose)
-            if self.thermal.latched:
-                self.commands_held += 1
-            else:
-                goals = jm.to_motor(q)
-        state = self.read_state(goals)
+        if not overlap:
+            state = self.read_state(self._goals_for(pose, jm))
+        else:
+            try:
+                if chain.exchange_in_flight:
+                    state = self._checked(chain.finish_exchange())
+                else:
+                    state = self.read_state()
+                goals = self._goals_for(pose, jm)  # after this tick's checks: a thermal trip holds these goals
+                chain.begin_exchange(goals)
+            except PortLostError:
+                self._lost = True
+                self._torque = False
+                raise
         return OrcaJointPositions.from_array(jm.to_joint(state.position), model=self.model, rom="clamp")
+
+    def _goals_for(self, pose: Any, jm: JointMotorMap) -> np.ndarray | None:
+        """Motor goals for ``pose`` (None: no pose, or held while the thermal latch is set)."""
+        if pose is None:
+            return None
+        q = self._target_array(pose)
+        if self.thermal.latched:
+            self.commands_held += 1
+            return None
+        return jm.to_motor(q)
 
     def _clear_old_overheat(self) -> None:
         """An overheat error latched by an earlier run (Dynamixel keeps it until a reboot, so every later torque-on
