@@ -30,7 +30,7 @@ import numpy as np
 from orca.core.joints import FINGERS, JOINT_NAMES, PALM_SITE, TIP_SITES, Side
 from orca.sim import transforms as tf
 
-GeomKind = Literal["capsule", "box", "sphere", "cylinder"]
+GeomKind = Literal["capsule", "box", "sphere", "cylinder", "mesh"]
 PI = math.pi
 HALF_PI = math.pi / 2
 
@@ -57,6 +57,10 @@ class Geom:
     collision: bool = False
     #: rendered (a collision shape that is also the link's look is one geom, not two: fewer geoms, faster steps)
     visible: bool = True
+    #: a ``mesh`` geom's file under ``models/meshes/<side>/`` (in the link frame, metres)
+    mesh: str | None = None
+    #: the collision set (:data:`orca.sim.cad.COLLISION_SETS`) a collision geom of a CAD description belongs to
+    cset: str | None = None
 
     def mirrored(self) -> Geom:
         return replace(self, pose=tf.mirror(self.pose))
@@ -124,6 +128,8 @@ class Link:
     name: str
     mass: float
     geoms: tuple[Geom, ...]
+    #: (centre of mass, inertia about it) from the CAD solid (models/meshes/cad.json); None: from the shapes
+    cad_inertia: tuple[np.ndarray, np.ndarray] | None = None
 
     @property
     def visual(self) -> tuple[Geom, ...]:
@@ -134,8 +140,11 @@ class Link:
         return tuple(g for g in self.geoms if g.collision)
 
     def inertial(self) -> tuple[np.ndarray, np.ndarray]:
-        """(centre of mass (3,), inertia about it (3×3)) in the link frame: the visual solids share the mass by volume."""
-        shapes = self.visual or self.collision
+        """(centre of mass (3,), inertia about it (3×3)) in the link frame: the CAD solid's when known, else the
+        visual solids sharing the mass by volume."""
+        if self.cad_inertia is not None:
+            return self.cad_inertia[0].copy(), self.cad_inertia[1].copy()
+        shapes = [g for g in (self.visual or self.collision) if g.kind != "mesh"]
         vols = np.array([g.volume for g in shapes])
         masses = self.mass * vols / vols.sum()
         centres = np.array([g.pose[:3, 3] for g in shapes])
@@ -147,7 +156,11 @@ class Link:
         return com, (inertia + inertia.T) / 2
 
     def mirrored(self) -> Link:
-        return replace(self, geoms=tuple(g.mirrored() for g in self.geoms))
+        cad = None
+        if self.cad_inertia is not None:
+            m = np.diag([-1.0, 1.0, 1.0])
+            cad = (m @ self.cad_inertia[0], m @ self.cad_inertia[1] @ m)
+        return replace(self, geoms=tuple(g.mirrored() for g in self.geoms), cad_inertia=cad)
 
 
 @dataclass(frozen=True)
@@ -191,6 +204,9 @@ class HandDescription:
     frames: tuple[Frame, ...]
     #: body pairs whose shapes overlap by construction (the knuckle housings): no contact between them.
     contact_excludes: tuple[tuple[str, str], ...] = field(default_factory=tuple)
+    #: CAD descriptions (:func:`cad_description`): the collision set a model file has on by default; None for the
+    #: primitive-only description (one collision set, the shapes sized from the link lengths)
+    collision: str | None = None
 
     @property
     def name(self) -> str:
@@ -455,3 +471,70 @@ def hand_description(side: Side = "right") -> HandDescription:
     if side == "left":
         return _right().mirrored()
     raise ValueError(f"side must be 'right' or 'left', not {side!r}")
+
+
+# --- the CAD description: the published meshes, fitted collision sets, CAD inertias ----------------------------
+
+#: extra body pairs the CAD collision sets touch at rest (the knuckle blocks sit against the palm and each other)
+_CAD_EXCLUDES: tuple[tuple[str, str], ...] = ()
+
+
+@cache
+def cad_data() -> dict:
+    """``models/meshes/cad.json`` (written by ``python -m orca.sim.generate --meshes``)."""
+    import json
+
+    from orca.errors import OrcaError
+    from orca.paths import models_dir
+
+    path = models_dir() / "meshes" / "cad.json"
+    if not path.is_file():
+        raise OrcaError(f"{path} is missing: derive it with `python -m orca.sim.generate --meshes "
+                        "PATH/TO/orcahand_description`")
+    return json.loads(path.read_text())
+
+
+def _cad_geoms(link: Link, entry: dict) -> tuple[Geom, ...]:
+    geoms: list[Geom] = [Geom("mesh", np.eye(4), (), tuple(v["rgba"]), mesh=v["file"]) for v in entry["visual"]]  # type: ignore[arg-type]
+    geoms += [replace(g, visible=False, cset="legacy") for g in link.collision]
+    for p in entry["primitive"]:
+        if p["kind"] == "capsule":
+            g = capsule(p["from"], p["to"], p["radius"], SHELL, collision=True, visible=False)
+        else:
+            t = np.eye(4)
+            rot = np.asarray(p["rot"], dtype=float).reshape(3, 3)
+            if np.linalg.det(rot) < 0:
+                rot[:, 2] *= -1
+            t[:3, :3], t[:3, 3] = rot, p["centre"]
+            g = Geom("box", t, tuple(float(v) for v in p["half"]), SHELL, True, False)
+        geoms.append(replace(g, cset="primitive"))
+    geoms += [Geom("mesh", np.eye(4), (), SHELL, True, False, mesh=f, cset="convex") for f in entry["convex"]]
+    geoms += [Geom("mesh", np.eye(4), (), SHELL, True, False, mesh=v["file"], cset="mesh") for v in entry["visual"]]
+    return tuple(geoms)
+
+
+@cache
+def cad_description(side: Side = "right", collision: str = "convex", inertia: str = "cad") -> HandDescription:
+    """The hand with the published CAD: mesh visuals, every collision set (``collision`` on by default, the others
+    off in the file and switched at load, :func:`orca.sim.physics.load_model`), and the CAD inertias
+    (``inertia="cad"``) or the primitive description's (``"legacy"``: the dynamics the cube plan was tuned on).
+    Kinematics, masses, names and frames are those of :func:`hand_description`."""
+    from orca.sim.cad import COLLISION_SETS
+
+    if collision not in COLLISION_SETS:
+        raise ValueError(f"collision must be one of {', '.join(COLLISION_SETS)}, not {collision!r}")
+    if inertia not in ("cad", "legacy"):
+        raise ValueError(f"inertia must be 'cad' or 'legacy', not {inertia!r}")
+    if side == "left":
+        return cad_description("right", collision, inertia).mirrored()
+    base = hand_description(side)
+    data = cad_data()["links"]
+    links = []
+    for link in base.links:
+        entry = data[link.name]
+        cad = (np.asarray(entry["com"], dtype=float), np.asarray(entry["inertia"], dtype=float))
+        links.append(replace(link, geoms=_cad_geoms(link, entry), cad_inertia=cad if inertia == "cad" else None))
+    if inertia == "legacy":  # the legacy inertia is the one of the legacy visual shapes: keep it exactly
+        links = [replace(x, cad_inertia=base.link(x.name).inertial()) for x in links]
+    return replace(base, links=tuple(links), collision=collision,
+                   contact_excludes=tuple(dict.fromkeys(base.contact_excludes + _CAD_EXCLUDES)))

@@ -40,9 +40,12 @@ class SimOrcaHand(BaseHand):
         teleport: bool = False,
         realtime: bool = False,
         viewer: bool = False,
+        collision: str | None = None,
     ) -> None:
         super().__init__(model, hand=hand, side=side)
         self.scene = scene or f"hand_{self.model.side}"
+        #: the hand's collision set (legacy | primitive | convex | mesh); None: the scene's default
+        self.collision = collision
         self.frame_skip = int(frame_skip)
         self.teleport = teleport
         self.realtime = realtime
@@ -62,7 +65,7 @@ class SimOrcaHand(BaseHand):
 
         if self.mj_model is None:
             self._mj = mujoco
-            self.mj_model = load_model(self.scene, visuals=False)
+            self.mj_model = load_model(self.scene, visuals=False, collision=self.collision)
             self.mj_data = mujoco.MjData(self.mj_model)
             self.index = HandIndex.of(self.mj_model)
             self.reset()
@@ -198,7 +201,7 @@ class SimOrcaHand(BaseHand):
         if self._mirror is None:
             from orca.sim.physics import RenderMirror
 
-            self._mirror = RenderMirror(self.scene)
+            self._mirror = RenderMirror(self.scene, self.collision)
         return self._mirror
 
     def renderer(self, width: int = 224, height: int = 224):

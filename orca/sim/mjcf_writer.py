@@ -58,17 +58,45 @@ def _pose_attrs(t: np.ndarray) -> dict[str, object]:
     return attrs
 
 
-def _add_geom(body, g: Geom, name: str, structure: bool) -> None:
+def _add_geom(body, g: Geom, name: str, structure: bool, active: str | None = None) -> None:
     dclass = ("structure" if structure else "collision") if g.collision else "visual"
+    if g.cset is not None and g.cset != active:
+        dclass = "off"
     extra: dict[str, object] = {"group": VISUAL_GROUP} if g.collision and g.visible else {}
+    if g.kind == "mesh":
+        body.add("geom", name=name, dclass=dclass, type="mesh", mesh=mesh_asset_name(g.mesh), rgba=list(g.rgba),
+                 **_pose_attrs(g.pose), **extra)
+        return
     body.add(
         "geom", name=name, dclass=dclass, type=g.kind,
         size=list(g.size), rgba=list(g.rgba), **_pose_attrs(g.pose), **extra,
     )
 
 
-def add_defaults(root) -> None:
-    """The hand's default classes (``orca`` and its ``visual``/``collision``/``site`` children)."""
+def mesh_asset_name(file: str | None) -> str:
+    """The MJCF mesh asset of a ``models/meshes/<side>/`` file (its stem)."""
+    assert file is not None
+    return file.rsplit(".", 1)[0]
+
+
+#: the groups collision sets that are off in a file sit in (never drawn, never colliding): switched at load
+OFF_GROUP = 5
+
+
+def geom_name(link: str, g: Geom, i: int) -> str:
+    """MJCF geom names: ``<link>_<set>_<i>`` for a CAD collision set's geoms (what :func:`orca.sim.physics.
+    load_model` switches on), ``<link>_visual_<i>`` for visuals, ``<link>_collision_<i>`` for
+    the primitive description's collision shapes."""
+    if g.cset is not None:
+        return f"{link}_{g.cset}_{i}"
+    if g.kind == "mesh":
+        return f"{link}_visual_{i}"
+    return f"{link}_{'collision' if g.collision else 'visual'}_{i}"
+
+
+def add_defaults(root, cad: bool = False) -> None:
+    """The hand's default classes (``orca`` and its ``visual``/``collision``/``site`` children; ``off`` for the
+    collision sets a CAD model file has off)."""
     d = root.default
     d.joint.set_attributes(armature=0.001, damping=0.1)
     d.position.set_attributes(kp=KP, forcerange=list(FORCE_RANGE))
@@ -79,6 +107,9 @@ def add_defaults(root) -> None:
     col.geom.set_attributes(group=COLLISION_GROUP, contype=HAND_CONTYPE, conaffinity=HAND_CONAFFINITY)
     structure = d.add("default", dclass="structure")
     structure.geom.set_attributes(group=COLLISION_GROUP, contype=STRUCTURE_CONTYPE, conaffinity=STRUCTURE_CONAFFINITY)
+    if cad:
+        off = d.add("default", dclass="off")
+        off.geom.set_attributes(group=OFF_GROUP, contype=0, conaffinity=0, density=0)
     site = d.add("default", dclass="frame")
     site.site.set_attributes(group=SITE_GROUP, size=[0.004], rgba=[0.9, 0.2, 0.2, 1.0])
 
@@ -89,6 +120,7 @@ def add_hand(root, desc: HandDescription, pos: Sequence[float] = (0.0, 0.0, 0.0)
     and contact excludes to ``root``.  Returns the hand's root body element."""
     parent = root.worldbody if parent is None else parent
     bodies: dict[str, object] = {}
+    _add_mesh_assets(root, desc)
     for link in desc.links:
         joint = desc.joint_of(link.name)
         if joint is None:
@@ -109,9 +141,11 @@ def add_hand(root, desc: HandDescription, pos: Sequence[float] = (0.0, 0.0, 0.0)
             "inertial", pos=[float(v) for v in com], mass=link.mass,
             fullinertia=[inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2], inertia[1, 2]],
         )
+        counts: dict[str | None, int] = {}
         for i, g in enumerate(link.geoms):
-            _add_geom(body, g, f"{link.name}_{'collision' if g.collision else 'visual'}_{i}",
-                      link.name in STRUCTURE_LINKS)
+            k = i if desc.collision is None else counts.get(g.cset or g.kind, 0)
+            counts[g.cset or g.kind] = k + 1
+            _add_geom(body, g, geom_name(link.name, g, k), link.name in STRUCTURE_LINKS, desc.collision)
         for f in desc.frames_on(link.name):
             body.add("site", name=f.name, dclass="frame", **_pose_attrs(f.pose))
     by_name = {j.name: j for j in desc.joints}
@@ -121,6 +155,23 @@ def add_hand(root, desc: HandDescription, pos: Sequence[float] = (0.0, 0.0, 0.0)
     for a, b in desc.contact_excludes:
         root.contact.add("exclude", name=f"exclude_{a}_{b}", body1=a, body2=b)
     return bodies[desc.root]
+
+
+def _add_mesh_assets(root, desc: HandDescription) -> None:
+    """One mesh asset per ``models/meshes/<side>/`` file the description uses (read from the committed files)."""
+    from orca.paths import models_dir
+
+    files = dict.fromkeys(g.mesh for link in desc.links for g in link.geoms if g.kind == "mesh")
+    folder = models_dir() / "meshes" / desc.side
+    for f in files:
+        root.asset.add("mesh", name=mesh_asset_name(f), file=str(folder / f))  # type: ignore[arg-type]
+
+
+def meshdir(desc: HandDescription, depth: int) -> str | None:
+    """The compiler meshdir for a file ``depth`` folders below ``models/mjcf`` (None without meshes)."""
+    if not any(g.kind == "mesh" for link in desc.links for g in link.geoms):
+        return None
+    return "/".join([".."] * (depth + 1) + ["meshes", desc.side])
 
 
 def wrist_camera(hand_root_body, side: str) -> None:
@@ -161,17 +212,22 @@ def new_root(model: str):
 def hand_root(desc: HandDescription):
     """The standalone hand model (root link welded at the world origin), with its wrist camera."""
     root = new_root(desc.name)
-    add_defaults(root)
+    add_defaults(root, cad=desc.collision is not None)
     body = add_hand(root, desc)
     wrist_camera(body, desc.side)
     return root
 
 
-def to_xml(root) -> str:
-    """MJCF text of ``root``: fixed precision, no dm_control class noise."""
+def to_xml(root, mesh_dir: str | None = None) -> str:
+    """MJCF text of ``root``: fixed precision, no dm_control class noise; ``mesh_dir`` the compiler's meshdir
+    (relative to the file) when the model has meshes."""
     import xml.etree.ElementTree as ET
 
-    tree = ET.fromstring(root.to_xml_string(precision=PRECISION, zero_threshold=1e-15))
+    tree = ET.fromstring(root.to_xml_string(precision=PRECISION, zero_threshold=1e-15, filename_with_hash=False))
+    if mesh_dir is not None:
+        compiler = tree.find("compiler")
+        assert compiler is not None
+        compiler.set("meshdir", mesh_dir)
     # dm_control wraps the defaults in a class named "/": fold it into MuJoCo's top-level default.
     top = tree.find("default")
     inner = top.find("default[@class='/']") if top is not None else None

@@ -11,6 +11,7 @@ only when a frame is drawn.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -31,8 +32,43 @@ def scene_file(scene: str | Path) -> Path:
     return path
 
 
-def load_model(scene: str | Path, *, visuals: bool = True) -> Any:
-    """Compile a scene (name or MJCF path); ``visuals=False`` drops the geoms that only show (the physics copy)."""
+_SET_GEOM = re.compile(r"^(?P<link>.+)_(?P<set>legacy|primitive|convex|mesh)_\d+$")
+
+
+def collision_sets(spec: Any) -> set[str]:
+    """The collision sets (``legacy``, ``primitive``, ``convex``, ``mesh``) a scene's hand carries."""
+    return {m.group("set") for g in spec.geoms if (m := _SET_GEOM.match(g.name))}
+
+
+def select_collision(spec: Any, collision: str) -> None:
+    """Switch the hand's collision set to ``collision`` in ``spec``: its geoms collide (hand or structure bits, as
+    the file's active set), every other set's geoms are deleted."""
+    from orca.sim.cad import COLLISION_SETS
+    from orca.sim.mjcf_writer import (COLLISION_GROUP, HAND_CONAFFINITY, HAND_CONTYPE, STRUCTURE_CONAFFINITY,
+                                      STRUCTURE_CONTYPE, STRUCTURE_LINKS)
+
+    if collision not in COLLISION_SETS:
+        raise OrcaError(f"hand collision must be one of {', '.join(COLLISION_SETS)}, not {collision!r}")
+    have = collision_sets(spec)
+    if collision not in have:
+        raise OrcaError(f"this scene has no '{collision}' collision set (it has {', '.join(sorted(have)) or 'none'}): "
+                        "use a generated CAD scene (models/mjcf/scenes) or leave the collision option unset")
+    for geom in list(spec.geoms):
+        m = _SET_GEOM.match(geom.name)
+        if m is None:
+            continue
+        if m.group("set") != collision:
+            spec.delete(geom)
+            continue
+        structure = m.group("link") in STRUCTURE_LINKS
+        geom.contype = STRUCTURE_CONTYPE if structure else HAND_CONTYPE
+        geom.conaffinity = STRUCTURE_CONAFFINITY if structure else HAND_CONAFFINITY
+        geom.group = COLLISION_GROUP
+
+
+def load_model(scene: str | Path, *, visuals: bool = True, collision: str | None = None) -> Any:
+    """Compile a scene (name or MJCF path); ``visuals=False`` drops the geoms that only show (the physics copy);
+    ``collision`` switches the hand's collision set (None: the scene's default, see docs/sim.md)."""
     from orca.sim._gl import ensure_gl_backend
 
     ensure_gl_backend()
@@ -40,11 +76,14 @@ def load_model(scene: str | Path, *, visuals: bool = True) -> Any:
 
     path = scene_file(scene)
     try:
-        if visuals:
+        if visuals and collision is None:
             return mujoco.MjModel.from_xml_path(str(path))
         spec = mujoco.MjSpec.from_file(str(path))
-        for geom in [g for g in spec.geoms if g.contype == 0 and g.conaffinity == 0 and g.density == 0]:
-            spec.delete(geom)
+        if collision is not None:
+            select_collision(spec, collision)
+        if not visuals:
+            for geom in [g for g in spec.geoms if g.contype == 0 and g.conaffinity == 0 and g.density == 0]:
+                spec.delete(geom)
         return spec.compile()
     except ValueError as e:
         raise OrcaError(f"MuJoCo cannot load {path}: {str(e).splitlines()[0]}") from None
@@ -57,11 +96,11 @@ class RenderMirror:
     the same and a state copies across as-is.
     """
 
-    def __init__(self, scene: str | Path) -> None:
+    def __init__(self, scene: str | Path, collision: str | None = None) -> None:
         import mujoco
 
         self._mj = mujoco
-        self.model = load_model(scene)
+        self.model = load_model(scene, collision=collision)
         self.data = mujoco.MjData(self.model)
 
     def sync(self, data: Any) -> Any:

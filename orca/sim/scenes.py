@@ -98,13 +98,27 @@ def _cube(root, side: Side) -> None:
     body.add("site", name="red_face", pos=[0.0, 0.0, h], size=[0.003], group=4)
 
 
+#: the collision set each scene has on by default (``hand.collision`` / ``collision=`` switch it at load).  The cube
+#: scenes keep the primitives (and inertias) the cube plan (models/plans/cube_right.npz) was optimised on.
+SCENE_COLLISION = {"hand": "convex", "cube": "legacy"}
+
+
+def scene_description(kind: str, side: Side):
+    """The CAD hand description a scene uses: the cube task's dynamics pinned to the primitive description's."""
+    from orca.sim.description import cad_description
+
+    if kind not in SCENE_COLLISION:
+        raise ValueError(f"unknown scene kind {kind!r}: choose hand or cube")
+    return cad_description(side, SCENE_COLLISION[kind], "legacy" if kind == "cube" else "cad")
+
+
 def build_scene(kind: str, side: Side):
     """The MJCF root of scene ``kind`` (``hand`` or ``cube``) for ``side``."""
     from orca.sim.mjcf_writer import add_defaults, add_hand, new_root, wrist_camera
 
-    desc = hand_description(side)
+    desc = scene_description(kind, side)
     root = new_root(f"{kind}_{side}")
-    add_defaults(root)
+    add_defaults(root, cad=True)
     _stage(root)
     mount = mount_transform(side)
     body = add_hand(root, desc, pos=[float(v) for v in mount[:3, 3]], quat=list(tf.matrix_to_quat(mount[:3, :3])))
@@ -123,14 +137,14 @@ def write_scenes(out: Path) -> list[Path]:
     """Write every scene under ``out/mjcf/scenes``; returns the paths."""
     import os
 
-    from orca.sim.mjcf_writer import to_xml
+    from orca.sim.mjcf_writer import meshdir, to_xml
 
     written = []
     for kind, side in SCENES:
         path = out / "mjcf" / "scenes" / f"{kind}_{side}.xml"
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(".tmp")
-        tmp.write_text(to_xml(build_scene(kind, side)))
+        tmp.write_text(to_xml(build_scene(kind, side), meshdir(scene_description(kind, side), 1)))
         os.replace(tmp, path)
         written.append(path)
     return written

@@ -47,6 +47,8 @@ class TaskSpec(BaseModel):
     entry_point: str | None = None
     side: Side = "right"
     scene: str | None = None
+    #: the hand's collision set (legacy | primitive | convex | mesh); None: the scene's default (docs/sim.md)
+    collision: str | None = Field(None, pattern="^(legacy|primitive|convex|mesh)$")
     fps: float = Field(100.0, gt=0)
     frame_skip: int = Field(5, ge=1)
     render_fps: float = Field(30.0, gt=0)

@@ -1,6 +1,8 @@
 """Write a :class:`~orca.sim.description.HandDescription` as URDF, through yourdfpy's model classes.
 
-URDF has no capsule, so a capsule is written as its cylinder plus two end spheres (the same solid).  Named frames
+URDF has no capsule, so a capsule is written as its cylinder plus two end spheres (the same solid).  A CAD
+description's meshes are referenced relative to the file (``../meshes/<side>/``); of its collision sets the URDF
+carries the default one.  Named frames
 (palm, fingertips, joint sites) become massless links on fixed joints called ``<frame>_joint``.
 Joint effort is the simulator's force range (1 N m); the velocity limit is nominal (orca never rate-limits on it).
 """
@@ -15,9 +17,11 @@ from orca.sim.description import Geom, HandDescription
 from orca.sim import transforms as tf
 
 
-def _geometries(g: Geom):
+def _geometries(g: Geom, side: str = "right"):
     import yourdfpy as yd
 
+    if g.kind == "mesh":
+        return [(g.pose, yd.Geometry(mesh=yd.Mesh(filename=f"../meshes/{side}/{g.mesh}")))]
     if g.kind == "box":
         return [(g.pose, yd.Geometry(box=yd.Box(size=np.array(g.size) * 2)))]
     if g.kind == "sphere":
@@ -48,7 +52,9 @@ def build_robot(desc: HandDescription):
         origin = tf.translation(com)
         visuals, collisions = [], []
         for i, g in enumerate(link.geoms):
-            for k, (pose, geometry) in enumerate(_geometries(g)):
+            if g.collision and g.cset is not None and g.cset != desc.collision:
+                continue  # URDF has one collision set: the description's default
+            for k, (pose, geometry) in enumerate(_geometries(g, desc.side)):
                 if g.collision:
                     collisions.append(yd.Collision(name=f"{link.name}_collision_{i}_{k}", origin=pose, geometry=geometry))
                 if g.visible:

@@ -37,6 +37,7 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         height: int | None = None,
         frame_skip: int | None = None,
         max_episode_steps: int | None = None,
+        collision: str | None = None,
     ) -> None:
         super().__init__()
         from orca.sim._gl import ensure_gl_backend
@@ -55,7 +56,9 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         self._mj = mujoco
         self._mj_step = mujoco.mj_step
         self.scene = self.task.scene or f"hand_{self.task.side}"
-        self.model = load_model(self.scene, visuals=False)  # physics; renders use the full scene (RenderMirror)
+        #: the hand's collision set (None: the scene's default; the cube task's is the one its plan was tuned on)
+        self.collision = collision if collision is not None else self.task.collision
+        self.model = load_model(self.scene, visuals=False, collision=self.collision)  # physics (renders: RenderMirror)
         self.data = mujoco.MjData(self.model)
         self.index = HandIndex.of(self.model)
         self.frame_skip = int(frame_skip or self.task.frame_skip)
@@ -177,7 +180,7 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         if self._mirror is None:
             from orca.sim.physics import RenderMirror
 
-            self._mirror = RenderMirror(self.scene)
+            self._mirror = RenderMirror(self.scene, self.collision)
         return self._mirror
 
     def _renderer_for(self, width: int, height: int):
