@@ -8,6 +8,8 @@ and cool at rest, so diagnostics code has real numbers to read.
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -32,6 +34,9 @@ class MockOrcaHand(BaseHand):
         self._last = time.monotonic()
         self._calibrated = False
         self.commands_sent = 0
+        self._calibration: Any = None
+        self._mode = "current_based_position"
+        self._max_current = np.full(len(JOINT_NAMES), float(self.model.max_current_ma))
 
     def _connect(self) -> None:
         self._last = time.monotonic()
@@ -72,7 +77,7 @@ class MockOrcaHand(BaseHand):
         """Motor currents (mA) in canonical joint order: proportional to position error, capped at the limit."""
         if not self._torque:
             return np.zeros(len(JOINT_NAMES))
-        return np.minimum(np.abs(self._target - self._q) * 2000.0, self.model.max_current_ma)
+        return np.minimum(np.abs(self._target - self._q) * 2000.0, self._max_current)
 
     def get_motor_current(self, as_dict: bool = False) -> np.ndarray | dict[int, float]:
         cur = self.get_motor_current_array()
@@ -88,13 +93,13 @@ class MockOrcaHand(BaseHand):
     def is_calibrated(self) -> bool:
         return self._calibrated
 
-    def calibrate(self) -> dict[str, tuple[float, float]]:
+    def calibrate(self, **kwargs: Any) -> dict[str, tuple[float, float]]:
         """Mock calibration: the hard stops are the model's ROM; returns {joint: (lower, upper)} in radians."""
         self._require_connected()
         self._calibrated = True
         return {j: (float(lo), float(hi)) for j, (lo, hi) in zip(JOINT_NAMES, self.model.rom, strict=True)}
 
-    def tension(self) -> None:
+    def tension(self, **kwargs: Any) -> None:
         """Mock tensioning: winds every finger to its upper stop and back, as the routine does, then holds."""
         self._require_connected()
         self.enable_torque()
@@ -111,3 +116,83 @@ class MockOrcaHand(BaseHand):
     def _sleep(self, seconds: float) -> None:
         if seconds > 0:
             time.sleep(seconds)
+
+    # --- the rest of OrcaHand's calls (motor frame = joint angles in memory) ------------------------------------
+    def _ids(self, motor_ids: Sequence[int]) -> list[int]:
+        ids = list(self.model.motor_ids)
+        try:
+            return [ids.index(int(i)) for i in motor_ids]
+        except ValueError:
+            from orca.errors import OrcaError
+
+            raise OrcaError(f"motor ids {list(motor_ids)} are not all this hand's ({ids})") from None
+
+    def enable_torque(self, motor_ids: Sequence[int] | None = None) -> list[int]:  # type: ignore[override]
+        """Torque on (the mock switches all motors together; ``motor_ids`` are checked); no id fails to confirm."""
+        if motor_ids is not None:
+            self._ids(motor_ids)
+        super().enable_torque()
+        return []
+
+    def disable_torque(self, motor_ids: Sequence[int] | None = None) -> list[int]:  # type: ignore[override]
+        if motor_ids is not None:
+            self._ids(motor_ids)
+        super().disable_torque()
+        return []
+
+    def set_calibration(self, data: Any) -> None:
+        self._calibration = data
+        self._calibrated = data is not None
+
+    def set_max_current(self, current_ma: float | Sequence[float]) -> None:
+        """Effort cap per motor (mA): caps the mock's currents."""
+        self._max_current = np.broadcast_to(np.asarray(current_ma, dtype=np.float64), (len(JOINT_NAMES),)).copy()
+
+    def set_control_mode(self, mode: str) -> None:
+        if mode not in ("current_based_position", "position"):
+            from orca.errors import OrcaError
+
+            raise OrcaError(f"control mode must be current_based_position or position, not {mode!r}")
+        self._mode = mode
+
+    def read_state(self, goals_rad: np.ndarray | None = None) -> Any:
+        """One read of every motor as :class:`orca.hardware.motors.MotorState` (after writing ``goals_rad``)."""
+        from orca.hardware.motors import MotorState
+
+        if goals_rad is not None:
+            self._write_positions(np.asarray(goals_rad, dtype=np.float64))
+        self._advance()
+        n = len(JOINT_NAMES)
+        cur = self.get_motor_current_array()
+        return MotorState(time.monotonic(), self._q.copy(), np.zeros(n), cur, cur / np.maximum(self._max_current, 1),
+                          self._temp.copy(), np.full(n, 12.0), np.zeros(n, dtype=np.int64), np.ones(n, dtype=bool),
+                          np.zeros(n))  # fmt: skip
+
+    def _by_id(self, arr: np.ndarray, as_dict: bool) -> np.ndarray | dict[int, float]:
+        return dict(zip(self.model.motor_ids, (float(v) for v in arr), strict=True)) if as_dict else arr.copy()
+
+    def get_motor_pos(self, as_dict: bool = False) -> np.ndarray | dict[int, float]:
+        return self._by_id(self.read_state().position, as_dict)
+
+    def get_motor_load(self, as_dict: bool = False) -> np.ndarray | dict[int, float]:
+        return self._by_id(self.read_state().load, as_dict)
+
+    def write_motor_pos(self, motor_ids: Sequence[int], positions_rad: Sequence[float]) -> None:
+        target = self._target.copy()
+        target[self._ids(motor_ids)] = np.asarray(positions_rad, dtype=np.float64)
+        self._write_positions(target)
+
+    def command(self, pose: Any) -> Any:
+        """Command ``pose`` and read the joints back (OrcaJointPositions)."""
+        from orca.core.types import OrcaJointPositions
+
+        if pose is not None:
+            self._write_positions(self._target_array(pose))
+        return OrcaJointPositions.from_array(self._read_positions(), model=self.model, rom="clamp")
+
+    def wait_until_cool(self, timeout_s: float = 600.0, poll_s: float = 0.5) -> None:
+        """Returns at once: the mock has no thermal hold."""
+
+    def stats(self) -> dict[str, float]:
+        return {"commands_sent": float(self.commands_sent), "thermal_trips": 0.0, "fault_recoveries": 0.0,
+                "commands_held": 0.0}

@@ -16,6 +16,10 @@ turns the actuators off (the fingers go limp under gravity and damping), as on t
 
 from __future__ import annotations
 
+import logging
+import math
+import time as _time
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -24,6 +28,10 @@ from orca.core.hand import BaseHand
 from orca.core.hand_model import HandModel
 from orca.core.joints import JOINT_NAMES, Side
 from orca.core.types import Observation
+
+log = logging.getLogger(__name__)
+#: control modes the real hand accepts (OrcaHand.set_control_mode)
+CONTROL_MODES = ("current_based_position", "position")
 
 
 class SimOrcaHand(BaseHand):
@@ -56,6 +64,17 @@ class SimOrcaHand(BaseHand):
         self._viewer: Any = None
         self._renderers: dict[tuple[int, int], Any] = {}
         self._carry = 0.0
+        self._mode = "current_based_position"
+        self._effort = np.ones(len(JOINT_NAMES))  # fraction of the force range each servo may use
+        self._motor_torque = np.ones(len(JOINT_NAMES), dtype=bool)
+        self._force_range: np.ndarray | None = None
+        self._temp_c: np.ndarray | None = None
+        self._temp_t = 0.0
+        self._calibration: Any = None
+        from orca.hardware.control_table import motor_model
+
+        self._is_load = np.array([motor_model(self.model.motor_models.for_joint(j)).current_unit_ma is None
+                                  for j in JOINT_NAMES])
 
     # --- BaseHand primitives ---------------------------------------------------------------------------------
     def _connect(self) -> None:
@@ -68,6 +87,7 @@ class SimOrcaHand(BaseHand):
             self.mj_model = load_model(self.scene, visuals=False, collision=self.collision)
             self.mj_data = mujoco.MjData(self.mj_model)
             self.index = HandIndex.of(self.mj_model)
+            self._force_range = self.mj_model.actuator_forcerange[self.index.ctrl].copy()
             self.reset()
             # the simulated servos start on, holding neutral (the state init_joints() leaves a real hand in)
             self._torque = True
@@ -232,6 +252,183 @@ class SimOrcaHand(BaseHand):
         for name in names or (PALM_SITE, *TIP_SITES.values()):
             out[name] = self.mj_data.site(name).xpos.copy()
         return out
+
+    # --- the real hand's motor calls (OrcaHand's names, signatures and units) ---------------------------------
+    # The simulation has no tendons: a "motor" is the joint's servo, its position the joint angle (rad), motor ids
+    # the hand model's.  Currents come from the actuator forces (the force limit stands for the motor's current
+    # at 100 % PWM, the emulator's ceiling), temperatures from the motor emulator's thermal model driven by them.
+    def is_calibrated(self) -> bool:
+        """Always True: the simulated joints are their own encoders."""
+        return True
+
+    def calibrate(self, **kwargs: Any) -> Any:
+        """No-op (the simulated hand needs no calibration); says so and returns the adopted calibration (None)."""
+        log.info("SimOrcaHand.calibrate(): a simulated hand needs no calibration (joint angles are exact); nothing done")
+        return self._calibration
+
+    def set_calibration(self, data: Any) -> None:
+        """Kept for ``OrcaHand`` compatibility; the simulation reads joint angles directly."""
+        self._calibration = data
+
+    def tension(self, **kwargs: Any) -> Any:
+        """No-op: simulated tendons need no tensioning (says so)."""
+        log.info("SimOrcaHand.tension(): simulated joints have no tendons to tension; nothing done")
+        return None
+
+    def init_joints(self, move_to_neutral: bool = True, force_calibrate: bool = False) -> None:  # type: ignore[override]
+        """Connect, (no calibration needed, even when forced), torque on, then neutral."""
+        if force_calibrate:
+            self.calibrate()
+        super().init_joints(move_to_neutral)
+
+    def _ids_to_index(self, motor_ids: Sequence[int]) -> list[int]:
+        ids = list(self.model.motor_ids)
+        try:
+            return [ids.index(int(i)) for i in motor_ids]
+        except ValueError:
+            from orca.errors import OrcaError
+
+            raise OrcaError(f"motor ids {list(motor_ids)} are not all this hand's ({ids})") from None
+
+    def enable_torque(self, motor_ids: Sequence[int] | None = None) -> list[int]:  # type: ignore[override]
+        """Torque on (all servos, or ``motor_ids``), holding where the joints are; returns the ids that did not
+        confirm (none in simulation)."""
+        if motor_ids is None:
+            self._motor_torque[:] = True
+            super().enable_torque()
+            return []
+        self._require_sim()
+        k = self._ids_to_index(motor_ids)
+        ctrl = self.index.ctrl[k]
+        self.mj_data.ctrl[ctrl] = np.clip(self.mj_data.qpos[self.index.qpos[k]], self.index.lower[k],
+                                          self.index.upper[k])
+        self._motor_torque[k] = True
+        if not self._torque:
+            super().enable_torque()
+        self._apply_effort()
+        return []
+
+    def disable_torque(self, motor_ids: Sequence[int] | None = None) -> list[int]:  # type: ignore[override]
+        """Torque off (all servos, or ``motor_ids``: those joints go limp); returns the ids that did not confirm."""
+        if motor_ids is None:
+            self._motor_torque[:] = False
+            super().disable_torque()
+            return []
+        self._require_sim()
+        self._motor_torque[self._ids_to_index(motor_ids)] = False
+        self._apply_effort()
+        return []
+
+    def _apply_effort(self) -> None:
+        if self._force_range is None:
+            return
+        scale = self._effort * self._motor_torque
+        self.mj_model.actuator_forcerange[self.index.ctrl] = self._force_range * scale[:, None]
+
+    def set_max_current(self, current_ma: float | Sequence[float]) -> None:
+        """Effort cap per servo (mA, as on the real hand): the force limit scales with it (the emulator's 910 mA
+        ceiling = the full force range)."""
+        vals = np.broadcast_to(np.asarray(current_ma, dtype=np.float64), (len(JOINT_NAMES),))
+        self._require_sim()
+        self._effort = np.clip(vals / self._hw_max_ma(), 0.0, 1.0)
+        self._apply_effort()
+
+    def set_control_mode(self, mode: str) -> None:
+        """``current_based_position`` (default) or ``position``: the same position servo in simulation."""
+        if mode not in CONTROL_MODES:
+            from orca.errors import OrcaError
+
+            raise OrcaError(f"control mode must be one of {', '.join(CONTROL_MODES)}, not {mode!r}")
+        self._mode = mode
+
+    @staticmethod
+    def _hw_max_ma() -> float:
+        from orca.hardware.emulator.motor import PhysicsParams
+
+        return float(PhysicsParams(0.0, 0.0).hw_max_ma)
+
+    def _load(self) -> np.ndarray:
+        self._require_sim()
+        limit = np.abs(self._force_range[:, 1]) if self._force_range is not None else np.ones(len(JOINT_NAMES))
+        return self.mj_data.actuator_force[self.index.ctrl] / np.maximum(limit, 1e-9)
+
+    def _temperatures(self) -> np.ndarray:
+        """The emulator's thermal model (heating with current², exponential cooling to ambient), advanced to now
+        with the present currents."""
+        from orca.hardware.emulator.motor import PhysicsParams
+
+        p = PhysicsParams(0.0, 0.0)
+        now = self.sim_time
+        if self._temp_c is None or now < self._temp_t:
+            self._temp_c, self._temp_t = np.full(len(JOINT_NAMES), p.ambient_c), now
+        dt = now - self._temp_t
+        i = np.nan_to_num(np.abs(self._load()) * p.hw_max_ma)
+        self._temp_c = p.ambient_c + (self._temp_c - p.ambient_c) * math.exp(-dt / p.cool_tau_s) + p.heat_per_ma2_s * i * i * dt
+        self._temp_t = now
+        return self._temp_c.copy()
+
+    def read_state(self, goals_rad: np.ndarray | None = None) -> Any:
+        """One read of every servo (with ``goals_rad``, motor frame = joint angles, written first), as
+        :class:`orca.hardware.motors.MotorState`."""
+        from orca.hardware.motors import MotorState
+
+        if goals_rad is not None:
+            self.write_motor_pos(list(self.model.motor_ids), list(np.asarray(goals_rad, dtype=np.float64)))
+        load = self._load()
+        n = len(JOINT_NAMES)
+        return MotorState(
+            t=_time.monotonic(), position=self.mj_data.qpos[self.index.qpos].copy(),
+            velocity=self.mj_data.qvel[self.index.qvel].copy(),
+            current_ma=np.where(self._is_load, np.nan, load * self._hw_max_ma()), load=load,
+            temperature_c=self._temperatures(), voltage_v=np.full(n, 12.0), error=np.zeros(n, dtype=np.int64),
+            fresh=np.ones(n, dtype=bool), age_s=np.zeros(n),
+        )  # fmt: skip
+
+    def _by_id(self, arr: np.ndarray, as_dict: bool) -> np.ndarray | dict[int, float]:
+        return dict(zip(self.model.motor_ids, (float(v) for v in arr), strict=True)) if as_dict else arr.copy()
+
+    def get_motor_pos(self, as_dict: bool = False) -> np.ndarray | dict[int, float]:
+        """Motor positions (rad; in simulation the joint angles), canonical order or by motor id."""
+        return self._by_id(self.read_state().position, as_dict)
+
+    def get_motor_current(self, as_dict: bool = False) -> np.ndarray | dict[int, float]:
+        """Motor currents (mA) from the actuator forces; NaN for a load-reporting motor (XC430 wrist)."""
+        return self._by_id(self.read_state().current_ma, as_dict)
+
+    def get_motor_load(self, as_dict: bool = False) -> np.ndarray | dict[int, float]:
+        """Load (signed fraction of the servo's force limit)."""
+        return self._by_id(self.read_state().load, as_dict)
+
+    def get_motor_temp(self, as_dict: bool = False) -> np.ndarray | dict[int, float]:
+        """Motor temperatures (°C) from the thermal model."""
+        return self._by_id(self.read_state().temperature_c, as_dict)
+
+    def write_motor_pos(self, motor_ids: Sequence[int], positions_rad: Sequence[float]) -> None:
+        """Motor-space goals (rad = joint angles here), clamped into the range of motion."""
+        self._require_sim()
+        k = self._ids_to_index(motor_ids)
+        q = np.asarray(positions_rad, dtype=np.float64)
+        if q.shape != (len(k),) or not np.all(np.isfinite(q)):
+            from orca.errors import OrcaError
+
+            raise OrcaError(f"write_motor_pos needs one finite position (rad) per motor id, got {positions_rad!r}")
+        self.mj_data.ctrl[self.index.ctrl[k]] = np.clip(q, self.index.lower[k], self.index.upper[k])
+
+    def command(self, pose: Any) -> Any:
+        """The real-time tick: command ``pose`` (ROM-clamped), advance one control period, read the joints back."""
+        from orca.core.types import OrcaJointPositions
+
+        if pose is not None:
+            self._write_positions(self._target_array(pose))
+        self.step()
+        return OrcaJointPositions.from_array(self._read_positions(), model=self.model, rom="clamp")
+
+    def wait_until_cool(self, timeout_s: float = 600.0, poll_s: float = 0.5) -> None:
+        """Returns at once: the simulated hand has no thermal hold (temperatures are reported, never enforced)."""
+
+    def stats(self) -> dict[str, float]:
+        """Counters like ``OrcaHand.stats()`` (simulated: no bus; the physics steps and simulated seconds)."""
+        return {"sim_time_s": self.sim_time, "thermal_trips": 0.0, "fault_recoveries": 0.0, "commands_held": 0.0}
 
     def __repr__(self) -> str:
         state = "connected" if self._connected else "not connected"
