@@ -1,5 +1,6 @@
 # In-hand cube reorientation (OrcaHandRightCubeOrientation-v1): palm-up right hand, a 36 mm 80 g cube whose red
 # face starts down; turn it up.  Observation 51 = qpos 24 + qvel 23 + red-face world normal 3 + alignment 1.
+# The scene's collision set stays `legacy` (the primitives models/plans/cube_right.npz was optimised on).
 name: cube
 text: rotate the cube so the red face points up
 env_id: OrcaHandRightCubeOrientation-v1

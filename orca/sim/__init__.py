@@ -25,6 +25,7 @@ _EXPORTS: dict[str, str] = {
     "OrcaHandRight": "orca.sim.envs.hand",
     "OrcaHandLeft": "orca.sim.envs.hand",
     "OrcaHandRightCubeOrientation": "orca.sim.envs.cube",
+    "OrcaHandLeftCubeOrientation": "orca.sim.envs.cube",
     "hand_urdf_path": "orca.sim.models",
     "hand_mjcf_path": "orca.sim.models",
     "scene_path": "orca.sim.models",
@@ -35,7 +36,7 @@ __all__ = sorted([*_EXPORTS, "ENV_IDS"])
 
 if TYPE_CHECKING:  # pragma: no cover
     from orca.sim.envs.base import OrcaSimEnv
-    from orca.sim.envs.cube import OrcaHandRightCubeOrientation
+    from orca.sim.envs.cube import OrcaHandLeftCubeOrientation, OrcaHandRightCubeOrientation
     from orca.sim.envs.hand import OrcaHandLeft, OrcaHandRight
     from orca.sim.hand import SimOrcaHand
     from orca.sim.description import hand_description

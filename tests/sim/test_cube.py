@@ -128,3 +128,25 @@ def test_task_config_is_the_source():
     assert task.env_id == "OrcaHandRightCubeOrientation-v1"
     assert task.max_episode_steps == 200 and task.frame_skip == 5 and task.success_angle_deg == 15
     assert task.fps == pytest.approx(1 / (0.002 * task.frame_skip))
+
+
+def test_left_cube_task_is_the_mirror_of_the_right():
+    """OrcaHandLeftCubeOrientation-v1: same joint targets, the cube moves as the right task's mirror (y -> -y)."""
+    import gymnasium as gym
+
+    right, left = gym.make("OrcaHandRightCubeOrientation-v1").unwrapped, gym.make("OrcaHandLeftCubeOrientation-v1").unwrapped
+    assert left.task.side == "left" and left.observation_space.shape == (51,)
+    traj = {}
+    for name, env in (("right", right), ("left", left)):
+        env.reset(seed=0, options=env.nominal_reset_options())
+        q = env.nominal_hand_pose()
+        out = []
+        for k in range(60):
+            a = q.copy()
+            a[5:8] += 0.4 * np.sin(k / 10)  # the index finger rocks the cube
+            env.step(a)
+            out.append(np.concatenate([env.data.xpos[env._cube_body], [env.evaluate()["alignment"]]]))
+        traj[name] = np.array(out)
+    mirrored = traj["left"] * np.array([1.0, -1.0, 1.0, 1.0])
+    np.testing.assert_allclose(mirrored, traj["right"], atol=2e-4)
+    assert np.abs(traj["right"][-1, :3] - traj["right"][0, :3]).max() > 1e-3  # the cube did move

@@ -27,7 +27,8 @@ def _make(env_id: str, **kw):
     if env_id in gym.registry:
         return gym.make(env_id, **kw)
     return registry.get("env", env_id)(**kw)
-EXPECTED = {"OrcaHandRight-v1": 34, "OrcaHandLeft-v1": 34, "OrcaHandRightCubeOrientation-v1": 51}
+EXPECTED = {"OrcaHandRight-v1": 34, "OrcaHandLeft-v1": 34, "OrcaHandRightCubeOrientation-v1": 51,
+            "OrcaHandLeftCubeOrientation-v1": 51}
 
 
 def test_the_issue_envs_are_registered():
@@ -40,16 +41,24 @@ def test_the_issue_envs_are_registered():
 def test_gymnasium_env_checker(env_id):
     from gymnasium.utils.env_checker import check_env
 
-    env = _make(env_id, render_mode="rgb_array")
+    env = _make(env_id)  # default arguments, and the checker's defaults: every declared render mode is made
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the checker's advice about unbounded/unnormalised Boxes
-        # with no display the 'human' mode cannot open a window; rgb_array is checked right below
-        check_env(env.unwrapped, skip_render_check=not has_display())
-        from gymnasium.utils.passive_env_checker import env_render_passive_checker
-
-        env.reset(seed=0)
-        env_render_passive_checker(env.unwrapped)
+        check_env(env.unwrapped)
     env.close()
+
+
+def test_human_mode_without_a_display_is_one_clear_error(monkeypatch):
+    from orca.errors import OrcaError
+
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    if has_display():  # macOS / Windows always have one
+        pytest.skip("this platform always has a display")
+    env = gym.make("OrcaHandRight-v1")
+    assert env.unwrapped.metadata["render_modes"] == ["rgb_array"]
+    with pytest.raises(OrcaError, match="needs a display"):
+        gym.make("OrcaHandRight-v1", render_mode="human")
 
 
 @pytest.mark.parametrize("env_id", _all_env_ids())
@@ -93,8 +102,20 @@ def test_action_is_clipped_into_the_rom(tmp_path, monkeypatch):
     np.testing.assert_array_equal(run(np.full(17, -10.0)), run(u.index.lower))
     env = gym.make("OrcaHandRight-v1")
     env.reset(seed=0)
-    with pytest.raises(Exception, match="NaN"):
-        env.step(np.full(17, np.nan, dtype=np.float32))
+    env.step(u.index.upper)
+    before = (env.unwrapped.data.time, env.unwrapped.data.qpos.copy(), env.unwrapped.data.ctrl.copy())
+    bad = np.zeros(17)
+    bad[4] = np.nan
+    with pytest.raises(Exception, match="NaN or inf"):
+        env.step(bad)
+    with pytest.raises(Exception, match="NaN or inf"):
+        env.step(np.full(17, np.inf))
+    # rejected before stepping: time, state and the servo targets are untouched
+    assert env.unwrapped.data.time == before[0]
+    np.testing.assert_array_equal(env.unwrapped.data.qpos, before[1])
+    np.testing.assert_array_equal(env.unwrapped.data.ctrl, before[2])
+    with pytest.raises(Exception, match="17 joint targets"):
+        env.step(np.zeros(16))
     env.reset(seed=0)
     obs, *_ = env.step(u.index.upper)  # usable again after a reset
     assert np.all(np.isfinite(obs))

@@ -13,6 +13,7 @@ _CLASSES = {
     "OrcaHandRight": "orca.sim.envs.hand",
     "OrcaHandLeft": "orca.sim.envs.hand",
     "OrcaHandRightCubeOrientation": "orca.sim.envs.cube",
+    "OrcaHandLeftCubeOrientation": "orca.sim.envs.cube",
 }
 
 __all__ = sorted(_CLASSES)

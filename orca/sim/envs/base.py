@@ -48,11 +48,19 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         from orca.core.hand_model import default_hand_model
         from orca.sim.physics import HandIndex, load_model
 
+        from orca.sim.viewer import has_display
+
         self.task: TaskSpec = task if isinstance(task, TaskSpec) else load_task(task or self.default_task)
         if render_mode not in (None, *self.metadata["render_modes"]):
             raise OrcaError(f"render_mode must be one of None, 'rgb_array', 'human', not {render_mode!r}")
+        # `human` opens a window: where there is no display this instance offers rgb_array only (what Gymnasium's
+        # env checker and vectorised envs read), and asking for `human` says why it cannot be
+        modes = list(self.metadata["render_modes"]) if has_display() else ["rgb_array"]
+        if render_mode == "human" and "human" not in modes:
+            raise OrcaError("render_mode='human' needs a display and none is set (DISPLAY/WAYLAND_DISPLAY): use "
+                            "render_mode='rgb_array' headless, or run from a desktop session")
         self.render_mode = render_mode
-        self.metadata = {**self.metadata, "render_fps": self.task.render_fps}
+        self.metadata = {**self.metadata, "render_modes": modes, "render_fps": self.task.render_fps}
         self._mj = mujoco
         self._mj_step = mujoco.mj_step
         self.scene = self.task.scene or f"hand_{self.task.side}"
@@ -149,12 +157,16 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
 
     def step(self, action):
         d = self.data
+        a = np.asarray(action, dtype=np.float64)
+        if a.shape != self._lo.shape:
+            raise OrcaError(f"the action must be {len(self._lo)} joint targets (rad, canonical order), got shape {a.shape}")
+        # rejected before anything is stepped (the state is untouched): a NaN would otherwise reach the servos
+        if not np.isfinite(a.sum()):
+            raise OrcaError(f"the action holds NaN or inf ({a.tolist()}): give {len(self._lo)} finite joint targets "
+                            "(rad); nothing was stepped")
         # MuJoCo clamps each target into its actuator's ctrlrange (the ROM) inside the step, exactly like a clip
-        d.ctrl[self._hand_c] = action
+        d.ctrl[self._hand_c] = a
         self._mj_step(self.model, d, self.frame_skip)
-        if d.warning[self._badctrl].number != self._badctrl_seen:
-            self._badctrl_seen = d.warning[self._badctrl].number
-            raise OrcaError("the action holds NaN or inf (MuJoCo zeroed the controls): give 17 finite joint targets (rad)")
         self._steps += 1
         reward, terminated, info = self._reward_done()
         truncated = self.max_episode_steps is not None and self._steps >= self.max_episode_steps and not terminated

@@ -1,4 +1,5 @@
-"""``OrcaHandRightCubeOrientation-v1``: turn a cube lying on the palm-up hand until its red face points up.
+"""``OrcaHandRightCubeOrientation-v1`` / ``OrcaHandLeftCubeOrientation-v1``: turn a cube lying on the palm-up hand
+until its red face points up.
 
 Observation (51): qpos 24 (hand 17 + cube free joint 7: position, quaternion w x y z) + qvel 23 (hand 17 + cube 6)
 + the red face's world normal (3) + alignment (1) = cos(angle between that normal and world up).
@@ -60,7 +61,8 @@ class OrcaHandRightCubeOrientation(OrcaSimEnv):
         self._cube_body = mj.mj_name2id(self.model, mj.mjtObj.mjOBJ_BODY, "cube")
         joint = mj.mj_name2id(self.model, mj.mjtObj.mjOBJ_JOINT, "cube")
         if self._cube_body < 0 or joint < 0:
-            raise OrcaError(f"scene '{self.task.scene}' has no body/free joint named 'cube': use scene cube_right")
+            raise OrcaError(f"scene '{self.task.scene}' has no body/free joint named 'cube': use scene "
+                            f"cube_{self.task.side}")
         if not self.index.contiguous or self.model.nq != 24 or self.model.nv != 23:
             raise OrcaError(f"scene '{self.scene}' must hold the hand (first, 17 joints) and the cube only (nq 24)")
         self._cube_qpos = int(self.model.jnt_qposadr[joint])
@@ -184,6 +186,15 @@ class OrcaHandRightCubeOrientation(OrcaSimEnv):
         reward = self.reward_of(e["alignment"], e["height"], bool(e["dropped"]))
         e["is_success"] = e["success"]
         return reward, bool(e["success"] or e["dropped"]), e
+
+
+class OrcaHandLeftCubeOrientation(OrcaHandRightCubeOrientation):
+    """The same task on the palm-up left hand (``conf/task/cube_left.yaml``): its scene is the y = 0 mirror of the
+    right's (the left hand is the x = 0 mirror of the right in its own frame, mounted so the thumbs face), with
+    the same cube, friction, dynamics and reward.  No plan or demonstrations ship for it (models/plans is
+    right-handed)."""
+
+    default_task = "cube_left"
 
 
 register_pipeline_envs(__name__, globals())

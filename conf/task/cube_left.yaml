@@ -1,0 +1,29 @@
+# In-hand cube reorientation on the left hand (OrcaHandLeftCubeOrientation-v1), the mirror of `task=cube`: palm-up
+# left hand, a 36 mm 80 g cube whose red face starts down; turn it up.  Observation 51 as `task=cube`.  Same
+# dynamics as the right-hand task (its scene is the mirror of cube_right); no plan ships for it.
+name: cube_left
+text: rotate the cube so the red face points up
+env_id: OrcaHandLeftCubeOrientation-v1
+entry_point: orca.sim.envs.cube:OrcaHandLeftCubeOrientation
+side: left
+scene: cube_left
+fps: 100                # control rate: timestep 2 ms x frame_skip 5
+frame_skip: 5
+render_fps: 30
+cameras: [top, wrist]
+camera_width: 224
+camera_height: 224
+max_episode_steps: 200
+success_angle_deg: 15   # success: the red face points within this angle of world up
+drop_height_m: 0.12     # dropped: the cube centre falls below this height (the palm centre is at 0.16 m)
+reward:
+  alignment: 0.5        # x (alignment + 1), alignment = cos(angle between red normal and up)
+  height: 0.1           # x clip(z - drop_height, 0, height_span) / height_span
+  height_span_m: 0.06
+  drop: 1.0             # subtracted on a drop
+reset:                  # default randomisation of every reset (override per reset through `options`)
+  cube_xy_jitter_m: 0.004
+  cube_yaw: random      # random | fixed
+  initial_red_face: down  # down | random
+  hand_noise_rad: 0.02
+  settle_steps: 25      # physics steps (2 ms) with the hand holding still before the first observation
