@@ -34,6 +34,19 @@ def hand_mjcf_path(side: Side = "right") -> Path:
     return _existing(models_dir() / "mjcf" / f"orcahand_{_side(side)}.xml")
 
 
+def hand_cad_urdf_path(side: Side = "right") -> Path:
+    """The CAD Orcahand v2 URDF for ``side``: the same kinematics as :func:`hand_urdf_path`, the published meshes
+    as visuals (``../meshes/<side>/``), the fitted primitives as collision shapes, inertias from the CAD."""
+    return _existing(models_dir() / "urdf" / f"orcahand_{_side(side)}_cad.urdf")
+
+
+def hand_cad_mjcf_path(side: Side = "right") -> Path:
+    """The CAD Orcahand v2 MJCF for ``side``: mesh visuals, every collision set (``convex`` on; switch with
+    :func:`orca.sim.physics.load_model`'s ``collision=``), CAD inertias; joints, sites, actuators as
+    :func:`hand_mjcf_path`."""
+    return _existing(models_dir() / "mjcf" / f"orcahand_{_side(side)}_cad.xml")
+
+
 def scene_path(name: str) -> Path:
     """A generated scene (``hand_right``, ``hand_left``, ``cube_right``...) under ``models/mjcf/scenes``."""
     path = models_dir() / "mjcf" / "scenes" / f"{name}.xml"

@@ -22,7 +22,7 @@ def test_committed_models_match_the_description(tmp_path):
     assert main(["--check"]) == 0
 
 
-@pytest.mark.parametrize("side", ["right", "left"])
+@pytest.mark.parametrize("side", ["right", "left", "right_cad", "left_cad"])
 def test_names_and_order(hand_models, side):
     import mujoco
 
@@ -53,7 +53,7 @@ def test_limits_and_actuators_follow_the_hand_model(hand_models, side):
     np.testing.assert_allclose(m.dof_armature, 0.001)
 
 
-@pytest.mark.parametrize("side", ["right", "left"])
+@pytest.mark.parametrize("side", ["right", "left", "right_cad", "left_cad"])
 def test_urdf_forward_kinematics_equals_mujoco_sites(hand_models, side, rng):
     """yourdfpy FK of every contract frame == MuJoCo site pose, for random configurations (<= 1e-6 m)."""
     import mujoco
