@@ -40,7 +40,7 @@ def generate(out: Path) -> list[Path]:
         written += [urdf, mjcf]
         cad = cad_description(side)
         urdf = out / "urdf" / f"orcahand_{side}_cad.urdf"
-        write_urdf(cad, urdf)
+        write_urdf(cad_description(side, "primitive"), urdf)  # URDF: one collision set, the fitted primitives
         mjcf = out / "mjcf" / f"orcahand_{side}_cad.xml"
         _write_text(mjcf, to_xml(hand_root(cad), meshdir(cad, 0)))
         written += [urdf, mjcf]

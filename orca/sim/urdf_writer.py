@@ -88,10 +88,13 @@ def build_robot(desc: HandDescription):
 
 def write_urdf(desc: HandDescription, path: Path) -> None:
     """Write ``desc`` to ``path`` (atomically: a reader never sees half a file)."""
+    import logging
     import os
 
     import yourdfpy as yd
 
+    # yourdfpy tries to resolve mesh paths against the working directory while building; they are relative to the file
+    logging.getLogger("yourdfpy.urdf").setLevel(logging.ERROR)
     urdf = yd.URDF(robot=build_robot(desc), build_scene_graph=False, build_collision_scene_graph=False,
                    load_meshes=False, load_collision_meshes=False)
     path.parent.mkdir(parents=True, exist_ok=True)
