@@ -7,9 +7,10 @@
 Measures, interleaved (ours, peer, ours, peer, ...) with medians over rounds and the median of per-round ratios:
 
 1. env steps/s through ``gym.make`` (wrappers included), a fresh 17-D target every step, 2 ms x 5 for both;
-   the hand env against the peer's hand env, and our cube env (the peer 0.1.0 ships no cube env: its ratio is
+   the hand env with each collision set (legacy, primitive, convex, mesh) against the peer's hand env, and our
+   cube env (the peer 0.1.0 ships no cube env: its ratio is
    against the peer's hand env, the only one it has);
-2. rendering fps of two 224x224 cameras per frame (ours: ``top`` + ``wrist``; the peer has no cameras, so two
+2. rendering fps of two 224x224 cameras per frame (ours: ``top`` + ``wrist``, the CAD meshes; the peer has no cameras, so two
    free cameras on its scene with the same renderer settings: shadows and reflections off), plus the peer's own
    ``render()`` as shipped (one 240x320 frame, default flags) for reference;
 3. vector-env throughput (total env steps/s) for 1, 2, 4, 8 envs, Sync and Async.
@@ -98,17 +99,26 @@ def ratio(a: list[float], b: list[float]) -> float:
     return statistics.median(x / y for x, y in zip(a, b, strict=True))
 
 
+COLLISION_SETS = ("legacy", "primitive", "convex", "mesh")
+
+
 def bench_steps(rounds: int, n: int, warmup: int = 300) -> list[tuple[str, float, float | None]]:
-    ours_hand, ours_cube, peer = make_ours("OrcaHandRight-v1"), make_ours("OrcaHandRightCubeOrientation-v1"), make_peer()
-    for e in (ours_hand, ours_cube, peer):  # warm-up
+    """The hand env with each collision set (``collision=``; default ``convex``), the cube env (``legacy``), the peer."""
+    envs = {c: make_ours("OrcaHandRight-v1", collision=c) for c in COLLISION_SETS}
+    envs["cube"] = make_ours("OrcaHandRightCubeOrientation-v1")
+    envs["peer"] = make_peer()
+    for e in envs.values():  # warm-up
         steps_per_s(e, warmup)
-    res = interleave({"hand": lambda: steps_per_s(ours_hand, n), "peer": lambda: steps_per_s(peer, n),
-                      "cube": lambda: steps_per_s(ours_cube, n)}, rounds)  # fmt: skip
-    return [
-        ("peer orca-sim OrcaHandRight-v0", statistics.median(res["peer"]), None),
-        ("orca OrcaHandRight-v1", statistics.median(res["hand"]), ratio(res["hand"], res["peer"])),
-        ("orca OrcaHandRightCubeOrientation-v1", statistics.median(res["cube"]), ratio(res["cube"], res["peer"])),
-    ]
+    res = interleave({k: (lambda e=e: steps_per_s(e, n)) for k, e in envs.items()}, rounds)
+    rows: list[tuple[str, float, float | None]] = [("peer orca-sim OrcaHandRight-v0 (mesh collisions)",
+                                                    statistics.median(res["peer"]), None)]
+    for c in COLLISION_SETS:
+        default = " (default)" if c == "convex" else ""
+        rows.append((f"orca OrcaHandRight-v1, collision={c}{default}", statistics.median(res[c]),
+                     ratio(res[c], res["peer"])))
+    rows.append(("orca OrcaHandRightCubeOrientation-v1 (collision=legacy)", statistics.median(res["cube"]),
+                 ratio(res["cube"], res["peer"])))
+    return rows
 
 
 def _render_fps(render_frame: Callable[[], object], step: Callable[[], object], frames: int) -> float:

@@ -27,3 +27,15 @@ reset:                  # default randomisation of every reset (override per res
   initial_red_face: down  # down | random
   hand_noise_rad: 0.02
   settle_steps: 25      # physics steps (2 ms) with the hand holding still before the first observation
+randomize:              # domain randomisation at every reset, seeded by reset(seed=...); off by default (docs/sim.md)
+  enabled: false
+  friction: [0.7, 1.3]          # x sliding friction of every geom
+  object_mass: [0.8, 1.2]       # x cube mass
+  object_size: [0.95, 1.05]     # x cube edge
+  actuator_gain: [0.8, 1.2]     # x servo kp
+  actuator_force: [0.8, 1.2]    # x servo force limit
+  joint_damping: [0.7, 1.3]     # x joint damping
+  action_latency_steps: [0, 2]  # control periods (10 ms) an action waits, inclusive
+  camera_pos_m: 0.005           # ± per axis, every camera
+  camera_rot_rad: 0.02          # ± about a random axis, every camera
+  light: [0.7, 1.3]             # x brightness of the lights and the headlight

@@ -240,12 +240,12 @@ class _Shape:
         return np.asarray(pts)
 
 
-def _fit_distance(shapes: list[_Shape], cad_pts: np.ndarray, cad_mesh, rng, n: int = FIT_SAMPLES) -> float:
-    """Symmetric Hausdorff distance (m) between the union of ``shapes``' surfaces and the CAD surface (samples)."""
+def _fit_distance(shapes: list[_Shape], cad_pts: np.ndarray, cad_mesh, rng, n: int = FIT_SAMPLES) -> tuple[float, float]:
+    """(symmetric Hausdorff distance, median distance) (m) between the union of ``shapes``' surfaces and the CAD
+    surface, over samples of both."""
     import trimesh
 
-    sd = np.min(np.stack([s.sd(cad_pts) for s in shapes]), axis=0)
-    d1 = float(np.abs(sd).max())
+    sd = np.abs(np.min(np.stack([s.sd(cad_pts) for s in shapes]), axis=0))
     per = max(n // len(shapes), 200)
     outer = []
     for i, s in enumerate(shapes):
@@ -257,7 +257,8 @@ def _fit_distance(shapes: list[_Shape], cad_pts: np.ndarray, cad_mesh, rng, n: i
         outer.append(pts)
     pts = np.vstack(outer)
     _, dist, _ = trimesh.proximity.closest_point(cad_mesh, pts)
-    return max(d1, float(np.max(dist)))
+    both = np.concatenate([sd, dist])
+    return float(both.max()), float(np.median(both))
 
 
 def _outer_samples(trimesh, parts: list, tests: list, n: int, rng) -> np.ndarray:
@@ -398,7 +399,7 @@ def derive(source: Path, models: Path, log=print) -> dict[str, Any]:
         cad_pts = _outer_samples(trimesh, full, decimated, FIT_SAMPLES, rng)
         candidates = [_fit_capsule(cad_pts, rng), _fit_box(trimesh, union)]
         fits = [_fit_distance([c], cad_pts, union, rng) for c in candidates]
-        best = int(np.argmin(fits))
+        best = int(np.argmin([f[0] for f in fits]))
         hulls = _convex_pieces(trimesh, fs, decimated, SLABS.get(link, 3))
         convex = []
         for i, h in enumerate(hulls):
@@ -407,14 +408,16 @@ def derive(source: Path, models: Path, log=print) -> dict[str, Any]:
             _write_stl(_mirror(trimesh, h), out / "left" / name)
             convex.append(name)
         mesh_shapes = [_Shape("hull", {"mesh": m.convex_hull}) for m in decimated]
-        fit = {
-            "primitive": round(fits[best] * 1000, 2),
-            "convex": round(_fit_distance([_Shape("hull", {"mesh": h}) for h in hulls], cad_pts, union, rng) * 1000, 2),
-            "mesh": round(_fit_distance(mesh_shapes, cad_pts, union, rng) * 1000, 2),
+        fit_m = {
+            "primitive": fits[best],
+            "convex": _fit_distance([_Shape("hull", {"mesh": h}) for h in hulls], cad_pts, union, rng),
+            "mesh": _fit_distance(mesh_shapes, cad_pts, union, rng),
         }
+        fit = {k: round(v[0] * 1000, 2) for k, v in fit_m.items()}
+        median = {k: round(v[1] * 1000, 2) for k, v in fit_m.items()}
         com, inertia = _inertia(trimesh, full, desc.link(link).mass)
         links[link] = {"visual": visual, "primitive": [_shape_json(candidates[best])], "convex": convex,
-                       "com": com, "inertia": inertia, "fit_mm": fit}
+                       "com": com, "inertia": inertia, "fit_mm": fit, "median_mm": median}
         log(f"{link:10s} {', '.join(f'{k} {v:.2f} mm' for k, v in fit.items())}")
     data = {"source": SOURCE, "commit": SOURCE_COMMIT, "licence": "MIT (models/meshes/LICENSE)",
             "fit_samples": FIT_SAMPLES, "links": links}
@@ -427,11 +430,13 @@ def derive(source: Path, models: Path, log=print) -> dict[str, Any]:
 
 def fit_table(data: dict[str, Any]) -> str:
     """The per-link fit (markdown), as docs/sim.md shows it."""
-    rows = ["| link | primitive (shape) | convex (pieces) | mesh (parts) |", "|---|---|---|---|"]
+    rows = ["| link | primitive: max / median (shape) | convex: max / median (pieces) | mesh: max / median (parts) |",
+            "|---|---|---|---|"]
     for link, d in data["links"].items():
-        f = d["fit_mm"]
-        rows.append(f"| {link} | {f['primitive']:.1f} ({d['primitive'][0]['kind']}) | {f['convex']:.1f} "
-                    f"({len(d['convex'])}) | {f['mesh']:.1f} ({len(d['visual'])}) |")
+        f, m = d["fit_mm"], d.get("median_mm", {})
+        cell = lambda k, extra: f"{f[k]:.1f} / {m.get(k, float('nan')):.1f} ({extra})"  # noqa: E731
+        rows.append(f"| {link} | {cell('primitive', d['primitive'][0]['kind'])} | {cell('convex', len(d['convex']))} "
+                    f"| {cell('mesh', len(d['visual']))} |")
     return "\n".join(rows)
 
 

@@ -38,6 +38,7 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         frame_skip: int | None = None,
         max_episode_steps: int | None = None,
         collision: str | None = None,
+        randomize: bool | dict[str, Any] | None = None,
     ) -> None:
         super().__init__()
         from orca.sim._gl import ensure_gl_backend
@@ -90,9 +91,43 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         self._hand_v = self.index.qvel if not self.index.contiguous else slice(0, len(self._lo))
         self._hand_c = self.index.ctrl if not self.index.contiguous else slice(0, len(self._lo))
         self._setup()
+        self.randomize_spec = self._randomize_spec(randomize)
+        self._randomizer: Any = None
+        if self.randomize_spec.enabled:
+            from orca.sim.randomize import Randomizer
+
+            self._randomizer = Randomizer(self.randomize_spec, self.model, self.index.ctrl, self.index.qvel,
+                                          self._randomized_object())
         self._reset_state({})
         obs = self._obs()
         self.observation_space = spaces.Box(-np.inf, np.inf, shape=obs.shape, dtype=np.float64)
+
+    def _randomize_spec(self, randomize: bool | dict[str, Any] | None):
+        from pydantic import ValidationError
+
+        from orca.sim.tasks import RandomizeSpec
+
+        spec = self.task.randomize
+        if randomize is None:
+            return spec
+        if isinstance(randomize, bool):
+            return spec.model_copy(update={"enabled": randomize})
+        try:
+            return RandomizeSpec.model_validate({**spec.model_dump(), "enabled": True, **dict(randomize)})
+        except ValidationError as e:
+            err = e.errors()[0]
+            where = ".".join(str(p) for p in err["loc"])
+            raise OrcaError(f"randomize{'.' + where if where else ''}: {err['msg']} (keys: "
+                            f"{', '.join(RandomizeSpec.model_fields)})") from None
+
+    @property
+    def randomization(self) -> Any:
+        """What the last reset drew (:class:`orca.sim.randomize.Draw`), None with randomisation off."""
+        return None if self._randomizer is None else self._randomizer.draw
+
+    def _randomized_object(self) -> int | None:
+        """Body id of the task object whose mass and size are randomised (none in the hand envs)."""
+        return None
 
     # --- what subclasses specialise ----------------------------------------------------------------------------
     def _setup(self) -> None:
@@ -149,7 +184,14 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         opts = self._check_options(options)
         self._mj.mj_resetData(self.model, self.data)
         self._badctrl_seen = 0
+        r = self._randomizer
+        if r is not None:  # drawn before the state, so the object's size and the servos are this episode's
+            r.apply(r.sample(self.np_random, list(self.task.cameras)))
         self._reset_state(opts)
+        if r is not None:
+            r.reset_latency(self.data.ctrl[self._hand_c])
+            if self._mirror is not None:
+                r.apply_render(self._mirror.model, self._object_name())
         self._steps = 0
         if self.render_mode == "human":
             self.render()
@@ -164,6 +206,8 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         if not np.isfinite(a.sum()):
             raise OrcaError(f"the action holds NaN or inf ({a.tolist()}): give {len(self._lo)} finite joint targets "
                             "(rad); nothing was stepped")
+        if self._randomizer is not None:
+            a = self._randomizer.delay(a)
         # MuJoCo clamps each target into its actuator's ctrlrange (the ROM) inside the step, exactly like a clip
         d.ctrl[self._hand_c] = a
         self._mj_step(self.model, d, self.frame_skip)
@@ -193,7 +237,13 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
             from orca.sim.physics import RenderMirror
 
             self._mirror = RenderMirror(self.scene, self.collision)
+            if self._randomizer is not None:
+                self._randomizer.apply_render(self._mirror.model, self._object_name())
         return self._mirror
+
+    def _object_name(self) -> str | None:
+        b = self._randomized_object()
+        return None if b is None else self.model.body(b).name
 
     def _renderer_for(self, width: int, height: int):
         from orca.sim.render import CameraRenderer

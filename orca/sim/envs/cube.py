@@ -76,6 +76,9 @@ class OrcaHandRightCubeOrientation(OrcaSimEnv):
         self._xmat = self.data.xmat[self._cube_body]
         self._xpos = self.data.xpos[self._cube_body]
 
+    def _randomized_object(self) -> int | None:
+        return self._cube_body
+
     # --- reset -----------------------------------------------------------------------------------------------
     def nominal_hand_pose(self) -> np.ndarray:
         """A cradle: palm level (the mount reference wrist angle), fingers a little curled, thumb out of the way."""
