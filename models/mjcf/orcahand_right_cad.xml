@@ -150,20 +150,20 @@
       <geom name="forearm_visual_0" class="visual" type="mesh" mesh="forearm__structure" rgba="0.2 0.21 0.23 1" />
       <geom name="forearm_visual_1" class="visual" type="mesh" mesh="forearm__logo" rgba="0.92 0.89 0.84 1" />
       <geom name="forearm_legacy_0" class="off" type="box" size="0.042 0.095 0.033" pos="-0.01 -0.055 0" rgba="0.16 0.17 0.19 1" />
-      <geom name="forearm_primitive_0" class="off" type="capsule" size="0.0368988 0.0370342002765" pos="-0.00901865 -0.0086026 0.0022223" quat="0.482407643122 -0.516994067526 -0.528465183491 -0.469813313815" rgba="0.92 0.89 0.84 1" />
-      <geom name="forearm_convex_0" class="structure" type="mesh" mesh="forearm__convex_0" rgba="0.92 0.89 0.84 1" />
-      <geom name="forearm_convex_1" class="structure" type="mesh" mesh="forearm__convex_1" rgba="0.92 0.89 0.84 1" />
-      <geom name="forearm_convex_2" class="structure" type="mesh" mesh="forearm__convex_2" rgba="0.92 0.89 0.84 1" />
-      <geom name="forearm_convex_3" class="structure" type="mesh" mesh="forearm__convex_3" rgba="0.92 0.89 0.84 1" />
+      <geom name="forearm_primitive_0" class="structure" type="capsule" size="0.0368988 0.0370342002765" pos="-0.00901865 -0.0086026 0.0022223" quat="0.482407643122 -0.516994067526 -0.528465183491 -0.469813313815" rgba="0.92 0.89 0.84 1" />
+      <geom name="forearm_convex_0" class="off" type="mesh" mesh="forearm__convex_0" rgba="0.92 0.89 0.84 1" />
+      <geom name="forearm_convex_1" class="off" type="mesh" mesh="forearm__convex_1" rgba="0.92 0.89 0.84 1" />
+      <geom name="forearm_convex_2" class="off" type="mesh" mesh="forearm__convex_2" rgba="0.92 0.89 0.84 1" />
+      <geom name="forearm_convex_3" class="off" type="mesh" mesh="forearm__convex_3" rgba="0.92 0.89 0.84 1" />
       <geom name="forearm_mesh_2" class="off" type="mesh" mesh="forearm__structure" rgba="0.92 0.89 0.84 1" />
       <geom name="forearm_mesh_3" class="off" type="mesh" mesh="forearm__logo" rgba="0.92 0.89 0.84 1" />
       <body name="tower" pos="-0.01 0.0523 0" quat="0.5 -0.5 0.5 0.5">
         <inertial pos="-1.42724621e-09 0.000100126593 0.0138613229" mass="0.1857" fullinertia="0.000128679378 0.000114256855 0.000210027833 -1.95728848e-09 3.9162662e-12 -3.11281708e-07" />
         <geom name="tower_visual_0" class="visual" type="mesh" mesh="tower__tower" rgba="0.2 0.21 0.23 1" />
         <geom name="tower_legacy_0" class="off" type="box" size="0.03 0.016 0.022" pos="0 0 0.0117" quat="0.5 0.5 -0.5 -0.5" rgba="0.8 0.77 0.72 1" />
-        <geom name="tower_primitive_0" class="off" type="capsule" size="0.0326144 0.0251733610375" pos="-0.00086425 -0.0041199 0.0143197" quat="0.463220434574 0.534253525017 0.462918041399 -0.534515562867" rgba="0.92 0.89 0.84 1" />
-        <geom name="tower_convex_0" class="structure" type="mesh" mesh="tower__convex_0" rgba="0.92 0.89 0.84 1" />
-        <geom name="tower_convex_1" class="structure" type="mesh" mesh="tower__convex_1" rgba="0.92 0.89 0.84 1" />
+        <geom name="tower_primitive_0" class="structure" type="capsule" size="0.0326144 0.0251733610375" pos="-0.00086425 -0.0041199 0.0143197" quat="0.463220434574 0.534253525017 0.462918041399 -0.534515562867" rgba="0.92 0.89 0.84 1" />
+        <geom name="tower_convex_0" class="off" type="mesh" mesh="tower__convex_0" rgba="0.92 0.89 0.84 1" />
+        <geom name="tower_convex_1" class="off" type="mesh" mesh="tower__convex_1" rgba="0.92 0.89 0.84 1" />
         <geom name="tower_mesh_1" class="off" type="mesh" mesh="tower__tower" rgba="0.92 0.89 0.84 1" />
         <body name="carpals" pos="0 0 0.04" quat="0.674379723207 -0.212631109972 0.212631109972 -0.674379723207">
           <joint name="wrist" type="hinge" axis="-1 0 0" range="-1.1844640138 0.660865238198" />
@@ -171,13 +171,13 @@
           <geom name="carpals_visual_0" class="visual" type="mesh" mesh="carpals__core" rgba="0.2 0.21 0.23 1" />
           <geom name="carpals_visual_1" class="visual" type="mesh" mesh="carpals__skin" rgba="0.92 0.89 0.84 1" />
           <geom name="carpals_legacy_0" class="off" type="box" size="0.043 0.0115 0.029" pos="0.004 -0.001 0.038" rgba="0.92 0.89 0.84 1" />
-          <geom name="carpals_primitive_0" class="off" type="capsule" size="0.015596 0.0264603392897" pos="0.00618635 0.00975545 0.05121775" quat="0.226793434249 -0.00678600111318 0.973483560465 0.0291280942363" rgba="0.92 0.89 0.84 1" />
-          <geom name="carpals_convex_0" class="collision" type="mesh" mesh="carpals__convex_0" rgba="0.92 0.89 0.84 1" />
-          <geom name="carpals_convex_1" class="collision" type="mesh" mesh="carpals__convex_1" rgba="0.92 0.89 0.84 1" />
-          <geom name="carpals_convex_2" class="collision" type="mesh" mesh="carpals__convex_2" rgba="0.92 0.89 0.84 1" />
-          <geom name="carpals_convex_3" class="collision" type="mesh" mesh="carpals__convex_3" rgba="0.92 0.89 0.84 1" />
-          <geom name="carpals_convex_4" class="collision" type="mesh" mesh="carpals__convex_4" rgba="0.92 0.89 0.84 1" />
-          <geom name="carpals_convex_5" class="collision" type="mesh" mesh="carpals__convex_5" rgba="0.92 0.89 0.84 1" />
+          <geom name="carpals_primitive_0" class="collision" type="capsule" size="0.015596 0.0264603392897" pos="0.00618635 0.00975545 0.05121775" quat="0.226793434249 -0.00678600111318 0.973483560465 0.0291280942363" rgba="0.92 0.89 0.84 1" />
+          <geom name="carpals_convex_0" class="off" type="mesh" mesh="carpals__convex_0" rgba="0.92 0.89 0.84 1" />
+          <geom name="carpals_convex_1" class="off" type="mesh" mesh="carpals__convex_1" rgba="0.92 0.89 0.84 1" />
+          <geom name="carpals_convex_2" class="off" type="mesh" mesh="carpals__convex_2" rgba="0.92 0.89 0.84 1" />
+          <geom name="carpals_convex_3" class="off" type="mesh" mesh="carpals__convex_3" rgba="0.92 0.89 0.84 1" />
+          <geom name="carpals_convex_4" class="off" type="mesh" mesh="carpals__convex_4" rgba="0.92 0.89 0.84 1" />
+          <geom name="carpals_convex_5" class="off" type="mesh" mesh="carpals__convex_5" rgba="0.92 0.89 0.84 1" />
           <geom name="carpals_mesh_2" class="off" type="mesh" mesh="carpals__core" rgba="0.92 0.89 0.84 1" />
           <geom name="carpals_mesh_3" class="off" type="mesh" mesh="carpals__skin" rgba="0.92 0.89 0.84 1" />
           <site name="palm" class="frame" pos="0.00292072060787 -0.00037525582499 0.0445469984774" quat="0.0203230921287 -0.0209510541331 0.695971319504 0.717476095549" />
@@ -186,9 +186,9 @@
             <joint name="thumb_cmc" type="hinge" axis="0 0 -1" range="-0.835398163397 0.625958653158" />
             <inertial pos="-0.00238014462 -0.000893861663 -0.000777533322" mass="0.008" fullinertia="9.836454e-07 1.00348916e-06 6.26758431e-07 -1.89101584e-08 -4.59887842e-08 -2.89676604e-10" />
             <geom name="thumb_tp_visual_0" class="visual" type="mesh" mesh="thumb_tp__tp" rgba="0.2 0.21 0.23 1" />
-            <geom name="thumb_tp_primitive_0" class="off" type="capsule" size="0.0097508 0.00779166716964" pos="-0.0040153 0.0005899 -0.00107775" quat="0.109146325257 0.00416364946002 -0.993294502908 0.0378916112012" rgba="0.92 0.89 0.84 1" />
-            <geom name="thumb_tp_convex_0" class="collision" type="mesh" mesh="thumb_tp__convex_0" rgba="0.92 0.89 0.84 1" />
-            <geom name="thumb_tp_convex_1" class="collision" type="mesh" mesh="thumb_tp__convex_1" rgba="0.92 0.89 0.84 1" />
+            <geom name="thumb_tp_primitive_0" class="collision" type="capsule" size="0.0097508 0.00779166716964" pos="-0.0040153 0.0005899 -0.00107775" quat="0.109146325257 0.00416364946002 -0.993294502908 0.0378916112012" rgba="0.92 0.89 0.84 1" />
+            <geom name="thumb_tp_convex_0" class="off" type="mesh" mesh="thumb_tp__convex_0" rgba="0.92 0.89 0.84 1" />
+            <geom name="thumb_tp_convex_1" class="off" type="mesh" mesh="thumb_tp__convex_1" rgba="0.92 0.89 0.84 1" />
             <geom name="thumb_tp_mesh_1" class="off" type="mesh" mesh="thumb_tp__tp" rgba="0.92 0.89 0.84 1" />
             <site name="thumb_cmc_site" class="frame" />
             <body name="thumb_ap" pos="-0.008 0 -0.0039" quat="0.819152044289 -0.573576436351 0 0">
@@ -196,9 +196,9 @@
               <inertial pos="-0.01397842 -3.02130715e-05 3.34958878e-05" mass="0.007" fullinertia="3.8990395e-07 8.20168971e-07 9.19094694e-07 1.10526429e-09 2.2247448e-08 8.29282186e-09" />
               <geom name="thumb_ap_visual_0" class="visual" type="mesh" mesh="thumb_ap__ap" rgba="0.2 0.21 0.23 1" />
               <geom name="thumb_ap_legacy_0" class="off" type="capsule" size="0.0081 0.014" pos="-0.014 0 0" quat="0.707106781187 0 -0.707106781187 0" rgba="0.8 0.77 0.72 1" />
-              <geom name="thumb_ap_primitive_0" class="off" type="capsule" size="0.0070238 0.0120022653265" pos="-0.01668445 0.00016775 0.00010385" quat="0.707222919629 -0.00459774875945 0.70696073373 0.00459604425461" rgba="0.92 0.89 0.84 1" />
-              <geom name="thumb_ap_convex_0" class="collision" type="mesh" mesh="thumb_ap__convex_0" rgba="0.92 0.89 0.84 1" />
-              <geom name="thumb_ap_convex_1" class="collision" type="mesh" mesh="thumb_ap__convex_1" rgba="0.92 0.89 0.84 1" />
+              <geom name="thumb_ap_primitive_0" class="collision" type="capsule" size="0.0070238 0.0120022653265" pos="-0.01668445 0.00016775 0.00010385" quat="0.707222919629 -0.00459774875945 0.70696073373 0.00459604425461" rgba="0.92 0.89 0.84 1" />
+              <geom name="thumb_ap_convex_0" class="off" type="mesh" mesh="thumb_ap__convex_0" rgba="0.92 0.89 0.84 1" />
+              <geom name="thumb_ap_convex_1" class="off" type="mesh" mesh="thumb_ap__convex_1" rgba="0.92 0.89 0.84 1" />
               <geom name="thumb_ap_mesh_1" class="off" type="mesh" mesh="thumb_ap__ap" rgba="0.92 0.89 0.84 1" />
               <site name="thumb_abd_site" class="frame" />
               <body name="thumb_pp" pos="-0.028 0 0" quat="0 -0.707106781187 0 0.707106781187">
@@ -207,13 +207,13 @@
                 <geom name="thumb_pp_visual_0" class="visual" type="mesh" mesh="thumb_pp__pp" rgba="0.2 0.21 0.23 1" />
                 <geom name="thumb_pp_visual_1" class="visual" type="mesh" mesh="thumb_pp__skin" rgba="0.92 0.89 0.84 1" />
                 <geom name="thumb_pp_legacy_0" class="off" type="capsule" size="0.009 0.0160078105936" pos="0.0005 0 0.016" quat="0.999878011581 0 0.0156192815603 0" rgba="0.92 0.89 0.84 1" />
-                <geom name="thumb_pp_primitive_0" class="off" type="capsule" size="0.0063676 0.0164341102763" pos="0.0014935 0.00017895 0.01757645" quat="0.00214498378309 -8.44152633958e-06 -0.999989955617 -0.00393543373904" rgba="0.92 0.89 0.84 1" />
-                <geom name="thumb_pp_convex_0" class="collision" type="mesh" mesh="thumb_pp__convex_0" rgba="0.92 0.89 0.84 1" />
-                <geom name="thumb_pp_convex_1" class="collision" type="mesh" mesh="thumb_pp__convex_1" rgba="0.92 0.89 0.84 1" />
-                <geom name="thumb_pp_convex_2" class="collision" type="mesh" mesh="thumb_pp__convex_2" rgba="0.92 0.89 0.84 1" />
-                <geom name="thumb_pp_convex_3" class="collision" type="mesh" mesh="thumb_pp__convex_3" rgba="0.92 0.89 0.84 1" />
-                <geom name="thumb_pp_convex_4" class="collision" type="mesh" mesh="thumb_pp__convex_4" rgba="0.92 0.89 0.84 1" />
-                <geom name="thumb_pp_convex_5" class="collision" type="mesh" mesh="thumb_pp__convex_5" rgba="0.92 0.89 0.84 1" />
+                <geom name="thumb_pp_primitive_0" class="collision" type="capsule" size="0.0063676 0.0164341102763" pos="0.0014935 0.00017895 0.01757645" quat="0.00214498378309 -8.44152633958e-06 -0.999989955617 -0.00393543373904" rgba="0.92 0.89 0.84 1" />
+                <geom name="thumb_pp_convex_0" class="off" type="mesh" mesh="thumb_pp__convex_0" rgba="0.92 0.89 0.84 1" />
+                <geom name="thumb_pp_convex_1" class="off" type="mesh" mesh="thumb_pp__convex_1" rgba="0.92 0.89 0.84 1" />
+                <geom name="thumb_pp_convex_2" class="off" type="mesh" mesh="thumb_pp__convex_2" rgba="0.92 0.89 0.84 1" />
+                <geom name="thumb_pp_convex_3" class="off" type="mesh" mesh="thumb_pp__convex_3" rgba="0.92 0.89 0.84 1" />
+                <geom name="thumb_pp_convex_4" class="off" type="mesh" mesh="thumb_pp__convex_4" rgba="0.92 0.89 0.84 1" />
+                <geom name="thumb_pp_convex_5" class="off" type="mesh" mesh="thumb_pp__convex_5" rgba="0.92 0.89 0.84 1" />
                 <geom name="thumb_pp_mesh_2" class="off" type="mesh" mesh="thumb_pp__pp" rgba="0.92 0.89 0.84 1" />
                 <geom name="thumb_pp_mesh_3" class="off" type="mesh" mesh="thumb_pp__skin" rgba="0.92 0.89 0.84 1" />
                 <site name="thumb_mcp_site" class="frame" />
@@ -223,13 +223,13 @@
                   <geom name="thumb_dp_visual_0" class="visual" type="mesh" mesh="thumb_dp__dp" rgba="0.2 0.21 0.23 1" />
                   <geom name="thumb_dp_visual_1" class="visual" type="mesh" mesh="thumb_dp__skin" rgba="0.92 0.89 0.84 1" />
                   <geom name="thumb_dp_legacy_0" class="off" type="capsule" size="0.009 0.01075" pos="0 0 0.01075" rgba="0.92 0.89 0.84 1" />
-                  <geom name="thumb_dp_primitive_0" class="off" type="capsule" size="0.0067243 0.00977419342005" pos="0.00225785 7.8e-06 0.0102909" quat="0.999544727133 0.0122376802366 0.0275765054395 -0.000337626167644" rgba="0.92 0.89 0.84 1" />
-                  <geom name="thumb_dp_convex_0" class="collision" type="mesh" mesh="thumb_dp__convex_0" rgba="0.92 0.89 0.84 1" />
-                  <geom name="thumb_dp_convex_1" class="collision" type="mesh" mesh="thumb_dp__convex_1" rgba="0.92 0.89 0.84 1" />
-                  <geom name="thumb_dp_convex_2" class="collision" type="mesh" mesh="thumb_dp__convex_2" rgba="0.92 0.89 0.84 1" />
-                  <geom name="thumb_dp_convex_3" class="collision" type="mesh" mesh="thumb_dp__convex_3" rgba="0.92 0.89 0.84 1" />
-                  <geom name="thumb_dp_convex_4" class="collision" type="mesh" mesh="thumb_dp__convex_4" rgba="0.92 0.89 0.84 1" />
-                  <geom name="thumb_dp_convex_5" class="collision" type="mesh" mesh="thumb_dp__convex_5" rgba="0.92 0.89 0.84 1" />
+                  <geom name="thumb_dp_primitive_0" class="collision" type="capsule" size="0.0067243 0.00977419342005" pos="0.00225785 7.8e-06 0.0102909" quat="0.999544727133 0.0122376802366 0.0275765054395 -0.000337626167644" rgba="0.92 0.89 0.84 1" />
+                  <geom name="thumb_dp_convex_0" class="off" type="mesh" mesh="thumb_dp__convex_0" rgba="0.92 0.89 0.84 1" />
+                  <geom name="thumb_dp_convex_1" class="off" type="mesh" mesh="thumb_dp__convex_1" rgba="0.92 0.89 0.84 1" />
+                  <geom name="thumb_dp_convex_2" class="off" type="mesh" mesh="thumb_dp__convex_2" rgba="0.92 0.89 0.84 1" />
+                  <geom name="thumb_dp_convex_3" class="off" type="mesh" mesh="thumb_dp__convex_3" rgba="0.92 0.89 0.84 1" />
+                  <geom name="thumb_dp_convex_4" class="off" type="mesh" mesh="thumb_dp__convex_4" rgba="0.92 0.89 0.84 1" />
+                  <geom name="thumb_dp_convex_5" class="off" type="mesh" mesh="thumb_dp__convex_5" rgba="0.92 0.89 0.84 1" />
                   <geom name="thumb_dp_mesh_2" class="off" type="mesh" mesh="thumb_dp__dp" rgba="0.92 0.89 0.84 1" />
                   <geom name="thumb_dp_mesh_3" class="off" type="mesh" mesh="thumb_dp__skin" rgba="0.92 0.89 0.84 1" />
                   <site name="thumb_tip" class="frame" pos="0 0 0.0305" />
@@ -242,10 +242,10 @@
             <joint name="index_abd" type="hinge" axis="0 0 -1" range="-0.486332312999 0.573598775598" />
             <inertial pos="-0.0100804163 2.58631069e-05 -0.000519787323" mass="0.0046" fullinertia="2.609982e-07 3.86647107e-07 4.56091771e-07 -1.5750641e-09 -2.80976075e-08 -6.20301527e-11" />
             <geom name="index_ap_visual_0" class="visual" type="mesh" mesh="index_ap__ap" rgba="0.2 0.21 0.23 1" />
-            <geom name="index_ap_primitive_0" class="off" type="capsule" size="0.0067682 0.0079194821027" pos="-0.01206915 -9.955e-05 -0.0005025" quat="0.676623369544 -0.000151652156757 -0.736329250778 -0.000165034085416" rgba="0.92 0.89 0.84 1" />
-            <geom name="index_ap_convex_0" class="collision" type="mesh" mesh="index_ap__convex_0" rgba="0.92 0.89 0.84 1" />
-            <geom name="index_ap_convex_1" class="collision" type="mesh" mesh="index_ap__convex_1" rgba="0.92 0.89 0.84 1" />
-            <geom name="index_ap_convex_2" class="collision" type="mesh" mesh="index_ap__convex_2" rgba="0.92 0.89 0.84 1" />
+            <geom name="index_ap_primitive_0" class="collision" type="capsule" size="0.0067682 0.0079194821027" pos="-0.01206915 -9.955e-05 -0.0005025" quat="0.676623369544 -0.000151652156757 -0.736329250778 -0.000165034085416" rgba="0.92 0.89 0.84 1" />
+            <geom name="index_ap_convex_0" class="off" type="mesh" mesh="index_ap__convex_0" rgba="0.92 0.89 0.84 1" />
+            <geom name="index_ap_convex_1" class="off" type="mesh" mesh="index_ap__convex_1" rgba="0.92 0.89 0.84 1" />
+            <geom name="index_ap_convex_2" class="off" type="mesh" mesh="index_ap__convex_2" rgba="0.92 0.89 0.84 1" />
             <geom name="index_ap_mesh_1" class="off" type="mesh" mesh="index_ap__ap" rgba="0.92 0.89 0.84 1" />
             <site name="index_abd_site" class="frame" />
             <body name="index_pp" pos="-0.0192 0 -0.001" quat="0.707106781187 0 -0.707106781187 0">
@@ -254,13 +254,13 @@
               <geom name="index_pp_visual_0" class="visual" type="mesh" mesh="index_pp__pp" rgba="0.2 0.21 0.23 1" />
               <geom name="index_pp_visual_1" class="visual" type="mesh" mesh="index_pp__skin" rgba="0.92 0.89 0.84 1" />
               <geom name="index_pp_legacy_0" class="off" type="capsule" size="0.0095 0.0185151964613" pos="0.00075 0 0.0185" quat="0.999794789908 0 0.0202577904244 0" rgba="0.92 0.89 0.84 1" />
-              <geom name="index_pp_primitive_0" class="off" type="capsule" size="0.0062028 0.0194016436038" pos="0.00149555 -3.425e-05 0.01850695" quat="0.000148185573376 -4.71447021923e-07 0.999994928203 0.00318144755998" rgba="0.92 0.89 0.84 1" />
-              <geom name="index_pp_convex_0" class="collision" type="mesh" mesh="index_pp__convex_0" rgba="0.92 0.89 0.84 1" />
-              <geom name="index_pp_convex_1" class="collision" type="mesh" mesh="index_pp__convex_1" rgba="0.92 0.89 0.84 1" />
-              <geom name="index_pp_convex_2" class="collision" type="mesh" mesh="index_pp__convex_2" rgba="0.92 0.89 0.84 1" />
-              <geom name="index_pp_convex_3" class="collision" type="mesh" mesh="index_pp__convex_3" rgba="0.92 0.89 0.84 1" />
-              <geom name="index_pp_convex_4" class="collision" type="mesh" mesh="index_pp__convex_4" rgba="0.92 0.89 0.84 1" />
-              <geom name="index_pp_convex_5" class="collision" type="mesh" mesh="index_pp__convex_5" rgba="0.92 0.89 0.84 1" />
+              <geom name="index_pp_primitive_0" class="collision" type="capsule" size="0.0062028 0.0194016436038" pos="0.00149555 -3.425e-05 0.01850695" quat="0.000148185573376 -4.71447021923e-07 0.999994928203 0.00318144755998" rgba="0.92 0.89 0.84 1" />
+              <geom name="index_pp_convex_0" class="off" type="mesh" mesh="index_pp__convex_0" rgba="0.92 0.89 0.84 1" />
+              <geom name="index_pp_convex_1" class="off" type="mesh" mesh="index_pp__convex_1" rgba="0.92 0.89 0.84 1" />
+              <geom name="index_pp_convex_2" class="off" type="mesh" mesh="index_pp__convex_2" rgba="0.92 0.89 0.84 1" />
+              <geom name="index_pp_convex_3" class="off" type="mesh" mesh="index_pp__convex_3" rgba="0.92 0.89 0.84 1" />
+              <geom name="index_pp_convex_4" class="off" type="mesh" mesh="index_pp__convex_4" rgba="0.92 0.89 0.84 1" />
+              <geom name="index_pp_convex_5" class="off" type="mesh" mesh="index_pp__convex_5" rgba="0.92 0.89 0.84 1" />
               <geom name="index_pp_mesh_2" class="off" type="mesh" mesh="index_pp__pp" rgba="0.92 0.89 0.84 1" />
               <geom name="index_pp_mesh_3" class="off" type="mesh" mesh="index_pp__skin" rgba="0.92 0.89 0.84 1" />
               <site name="index_mcp_site" class="frame" />
@@ -270,13 +270,13 @@
                 <geom name="index_dp_visual_0" class="visual" type="mesh" mesh="index_dp__ip" rgba="0.2 0.21 0.23 1" />
                 <geom name="index_dp_visual_1" class="visual" type="mesh" mesh="index_dp__skin" rgba="0.92 0.89 0.84 1" />
                 <geom name="index_dp_legacy_0" class="off" type="capsule" size="0.0095 0.0169" pos="0 0 0.0169" rgba="0.92 0.89 0.84 1" />
-                <geom name="index_dp_primitive_0" class="off" type="capsule" size="0.0067104 0.018374777421" pos="0.00037955 -0.0002869 0.0188433" quat="0.0677814394501 -0.000564614683218 0.997665421641 0.00831048367468" rgba="0.92 0.89 0.84 1" />
-                <geom name="index_dp_convex_0" class="collision" type="mesh" mesh="index_dp__convex_0" rgba="0.92 0.89 0.84 1" />
-                <geom name="index_dp_convex_1" class="collision" type="mesh" mesh="index_dp__convex_1" rgba="0.92 0.89 0.84 1" />
-                <geom name="index_dp_convex_2" class="collision" type="mesh" mesh="index_dp__convex_2" rgba="0.92 0.89 0.84 1" />
-                <geom name="index_dp_convex_3" class="collision" type="mesh" mesh="index_dp__convex_3" rgba="0.92 0.89 0.84 1" />
-                <geom name="index_dp_convex_4" class="collision" type="mesh" mesh="index_dp__convex_4" rgba="0.92 0.89 0.84 1" />
-                <geom name="index_dp_convex_5" class="collision" type="mesh" mesh="index_dp__convex_5" rgba="0.92 0.89 0.84 1" />
+                <geom name="index_dp_primitive_0" class="collision" type="capsule" size="0.0067104 0.018374777421" pos="0.00037955 -0.0002869 0.0188433" quat="0.0677814394501 -0.000564614683218 0.997665421641 0.00831048367468" rgba="0.92 0.89 0.84 1" />
+                <geom name="index_dp_convex_0" class="off" type="mesh" mesh="index_dp__convex_0" rgba="0.92 0.89 0.84 1" />
+                <geom name="index_dp_convex_1" class="off" type="mesh" mesh="index_dp__convex_1" rgba="0.92 0.89 0.84 1" />
+                <geom name="index_dp_convex_2" class="off" type="mesh" mesh="index_dp__convex_2" rgba="0.92 0.89 0.84 1" />
+                <geom name="index_dp_convex_3" class="off" type="mesh" mesh="index_dp__convex_3" rgba="0.92 0.89 0.84 1" />
+                <geom name="index_dp_convex_4" class="off" type="mesh" mesh="index_dp__convex_4" rgba="0.92 0.89 0.84 1" />
+                <geom name="index_dp_convex_5" class="off" type="mesh" mesh="index_dp__convex_5" rgba="0.92 0.89 0.84 1" />
                 <geom name="index_dp_mesh_2" class="off" type="mesh" mesh="index_dp__ip" rgba="0.92 0.89 0.84 1" />
                 <geom name="index_dp_mesh_3" class="off" type="mesh" mesh="index_dp__skin" rgba="0.92 0.89 0.84 1" />
                 <site name="index_tip" class="frame" pos="0 0 0.0433" />
@@ -288,10 +288,10 @@
             <joint name="middle_abd" type="hinge" axis="0 0 -1" range="-0.521238898038 0.521238898038" />
             <inertial pos="-0.0107217531 6.29374496e-07 -0.000526287123" mass="0.0049" fullinertia="2.9267671e-07 4.38373954e-07 5.06468618e-07 -5.98111418e-12 -3.14792472e-08 -3.6806246e-12" />
             <geom name="middle_ap_visual_0" class="visual" type="mesh" mesh="middle_ap__ap" rgba="0.2 0.21 0.23 1" />
-            <geom name="middle_ap_primitive_0" class="off" type="capsule" size="0.0070392 0.00834627236361" pos="-0.01211845 0.00012005 -0.00039925" quat="0.687081030462 -8.437995265e-05 -0.726580788693 -8.9230891013e-05" rgba="0.92 0.89 0.84 1" />
-            <geom name="middle_ap_convex_0" class="collision" type="mesh" mesh="middle_ap__convex_0" rgba="0.92 0.89 0.84 1" />
-            <geom name="middle_ap_convex_1" class="collision" type="mesh" mesh="middle_ap__convex_1" rgba="0.92 0.89 0.84 1" />
-            <geom name="middle_ap_convex_2" class="collision" type="mesh" mesh="middle_ap__convex_2" rgba="0.92 0.89 0.84 1" />
+            <geom name="middle_ap_primitive_0" class="collision" type="capsule" size="0.0070392 0.00834627236361" pos="-0.01211845 0.00012005 -0.00039925" quat="0.687081030462 -8.437995265e-05 -0.726580788693 -8.9230891013e-05" rgba="0.92 0.89 0.84 1" />
+            <geom name="middle_ap_convex_0" class="off" type="mesh" mesh="middle_ap__convex_0" rgba="0.92 0.89 0.84 1" />
+            <geom name="middle_ap_convex_1" class="off" type="mesh" mesh="middle_ap__convex_1" rgba="0.92 0.89 0.84 1" />
+            <geom name="middle_ap_convex_2" class="off" type="mesh" mesh="middle_ap__convex_2" rgba="0.92 0.89 0.84 1" />
             <geom name="middle_ap_mesh_1" class="off" type="mesh" mesh="middle_ap__ap" rgba="0.92 0.89 0.84 1" />
             <site name="middle_abd_site" class="frame" />
             <body name="middle_pp" pos="-0.0199 0 -0.001" quat="0.707106781187 0 -0.707106781187 0">
@@ -300,13 +300,13 @@
               <geom name="middle_pp_visual_0" class="visual" type="mesh" mesh="middle_pp__pp" rgba="0.2 0.21 0.23 1" />
               <geom name="middle_pp_visual_1" class="visual" type="mesh" mesh="middle_pp__skin" rgba="0.92 0.89 0.84 1" />
               <geom name="middle_pp_legacy_0" class="off" type="capsule" size="0.0095 0.0200249843945" pos="0.001 0 0.02" quat="0.999688036059 0 0.0249766002706 0" rgba="0.92 0.89 0.84 1" />
-              <geom name="middle_pp_primitive_0" class="off" type="capsule" size="0.0063304 0.0205122423402" pos="0.00175325 0.0002179 0.0199206" quat="0.999922697066 -0.00259095262688 0.0121608331959 3.15105785742e-05" rgba="0.92 0.89 0.84 1" />
-              <geom name="middle_pp_convex_0" class="collision" type="mesh" mesh="middle_pp__convex_0" rgba="0.92 0.89 0.84 1" />
-              <geom name="middle_pp_convex_1" class="collision" type="mesh" mesh="middle_pp__convex_1" rgba="0.92 0.89 0.84 1" />
-              <geom name="middle_pp_convex_2" class="collision" type="mesh" mesh="middle_pp__convex_2" rgba="0.92 0.89 0.84 1" />
-              <geom name="middle_pp_convex_3" class="collision" type="mesh" mesh="middle_pp__convex_3" rgba="0.92 0.89 0.84 1" />
-              <geom name="middle_pp_convex_4" class="collision" type="mesh" mesh="middle_pp__convex_4" rgba="0.92 0.89 0.84 1" />
-              <geom name="middle_pp_convex_5" class="collision" type="mesh" mesh="middle_pp__convex_5" rgba="0.92 0.89 0.84 1" />
+              <geom name="middle_pp_primitive_0" class="collision" type="capsule" size="0.0063304 0.0205122423402" pos="0.00175325 0.0002179 0.0199206" quat="0.999922697066 -0.00259095262688 0.0121608331959 3.15105785742e-05" rgba="0.92 0.89 0.84 1" />
+              <geom name="middle_pp_convex_0" class="off" type="mesh" mesh="middle_pp__convex_0" rgba="0.92 0.89 0.84 1" />
+              <geom name="middle_pp_convex_1" class="off" type="mesh" mesh="middle_pp__convex_1" rgba="0.92 0.89 0.84 1" />
+              <geom name="middle_pp_convex_2" class="off" type="mesh" mesh="middle_pp__convex_2" rgba="0.92 0.89 0.84 1" />
+              <geom name="middle_pp_convex_3" class="off" type="mesh" mesh="middle_pp__convex_3" rgba="0.92 0.89 0.84 1" />
+              <geom name="middle_pp_convex_4" class="off" type="mesh" mesh="middle_pp__convex_4" rgba="0.92 0.89 0.84 1" />
+              <geom name="middle_pp_convex_5" class="off" type="mesh" mesh="middle_pp__convex_5" rgba="0.92 0.89 0.84 1" />
               <geom name="middle_pp_mesh_2" class="off" type="mesh" mesh="middle_pp__pp" rgba="0.92 0.89 0.84 1" />
               <geom name="middle_pp_mesh_3" class="off" type="mesh" mesh="middle_pp__skin" rgba="0.92 0.89 0.84 1" />
               <site name="middle_mcp_site" class="frame" />
@@ -316,13 +316,13 @@
                 <geom name="middle_dp_visual_0" class="visual" type="mesh" mesh="middle_dp__ip" rgba="0.2 0.21 0.23 1" />
                 <geom name="middle_dp_visual_1" class="visual" type="mesh" mesh="middle_dp__skin" rgba="0.92 0.89 0.84 1" />
                 <geom name="middle_dp_legacy_0" class="off" type="capsule" size="0.0095 0.0179" pos="0 0 0.0179" rgba="0.92 0.89 0.84 1" />
-                <geom name="middle_dp_primitive_0" class="off" type="capsule" size="0.0066662 0.0183058681953" pos="0.00039845 6.33e-05 0.01924815" quat="0.0670879826932 -0.00017078240811 0.997743815964 0.00253990483432" rgba="0.92 0.89 0.84 1" />
-                <geom name="middle_dp_convex_0" class="collision" type="mesh" mesh="middle_dp__convex_0" rgba="0.92 0.89 0.84 1" />
-                <geom name="middle_dp_convex_1" class="collision" type="mesh" mesh="middle_dp__convex_1" rgba="0.92 0.89 0.84 1" />
-                <geom name="middle_dp_convex_2" class="collision" type="mesh" mesh="middle_dp__convex_2" rgba="0.92 0.89 0.84 1" />
-                <geom name="middle_dp_convex_3" class="collision" type="mesh" mesh="middle_dp__convex_3" rgba="0.92 0.89 0.84 1" />
-                <geom name="middle_dp_convex_4" class="collision" type="mesh" mesh="middle_dp__convex_4" rgba="0.92 0.89 0.84 1" />
-                <geom name="middle_dp_convex_5" class="collision" type="mesh" mesh="middle_dp__convex_5" rgba="0.92 0.89 0.84 1" />
+                <geom name="middle_dp_primitive_0" class="collision" type="capsule" size="0.0066662 0.0183058681953" pos="0.00039845 6.33e-05 0.01924815" quat="0.0670879826932 -0.00017078240811 0.997743815964 0.00253990483432" rgba="0.92 0.89 0.84 1" />
+                <geom name="middle_dp_convex_0" class="off" type="mesh" mesh="middle_dp__convex_0" rgba="0.92 0.89 0.84 1" />
+                <geom name="middle_dp_convex_1" class="off" type="mesh" mesh="middle_dp__convex_1" rgba="0.92 0.89 0.84 1" />
+                <geom name="middle_dp_convex_2" class="off" type="mesh" mesh="middle_dp__convex_2" rgba="0.92 0.89 0.84 1" />
+                <geom name="middle_dp_convex_3" class="off" type="mesh" mesh="middle_dp__convex_3" rgba="0.92 0.89 0.84 1" />
+                <geom name="middle_dp_convex_4" class="off" type="mesh" mesh="middle_dp__convex_4" rgba="0.92 0.89 0.84 1" />
+                <geom name="middle_dp_convex_5" class="off" type="mesh" mesh="middle_dp__convex_5" rgba="0.92 0.89 0.84 1" />
                 <geom name="middle_dp_mesh_2" class="off" type="mesh" mesh="middle_dp__ip" rgba="0.92 0.89 0.84 1" />
                 <geom name="middle_dp_mesh_3" class="off" type="mesh" mesh="middle_dp__skin" rgba="0.92 0.89 0.84 1" />
                 <site name="middle_tip" class="frame" pos="0 0 0.0453" />
@@ -334,10 +334,10 @@
             <joint name="ring_abd" type="hinge" axis="0 0 -1" range="-0.521238898038 0.521238898038" />
             <inertial pos="-0.0107217531 6.29374496e-07 -0.000526287123" mass="0.0049" fullinertia="2.9267671e-07 4.38373954e-07 5.06468618e-07 -5.98111418e-12 -3.14792472e-08 -3.6806246e-12" />
             <geom name="ring_ap_visual_0" class="visual" type="mesh" mesh="ring_ap__ap" rgba="0.2 0.21 0.23 1" />
-            <geom name="ring_ap_primitive_0" class="off" type="capsule" size="0.0073464 0.00809309307651" pos="-0.0123395 -2.535e-05 -0.00056355" quat="0.735744165352 0.00569813432326 0.677215287795 -0.00524484441378" rgba="0.92 0.89 0.84 1" />
-            <geom name="ring_ap_convex_0" class="collision" type="mesh" mesh="ring_ap__convex_0" rgba="0.92 0.89 0.84 1" />
-            <geom name="ring_ap_convex_1" class="collision" type="mesh" mesh="ring_ap__convex_1" rgba="0.92 0.89 0.84 1" />
-            <geom name="ring_ap_convex_2" class="collision" type="mesh" mesh="ring_ap__convex_2" rgba="0.92 0.89 0.84 1" />
+            <geom name="ring_ap_primitive_0" class="collision" type="capsule" size="0.0073464 0.00809309307651" pos="-0.0123395 -2.535e-05 -0.00056355" quat="0.735744165352 0.00569813432326 0.677215287795 -0.00524484441378" rgba="0.92 0.89 0.84 1" />
+            <geom name="ring_ap_convex_0" class="off" type="mesh" mesh="ring_ap__convex_0" rgba="0.92 0.89 0.84 1" />
+            <geom name="ring_ap_convex_1" class="off" type="mesh" mesh="ring_ap__convex_1" rgba="0.92 0.89 0.84 1" />
+            <geom name="ring_ap_convex_2" class="off" type="mesh" mesh="ring_ap__convex_2" rgba="0.92 0.89 0.84 1" />
             <geom name="ring_ap_mesh_1" class="off" type="mesh" mesh="ring_ap__ap" rgba="0.92 0.89 0.84 1" />
             <site name="ring_abd_site" class="frame" />
             <body name="ring_pp" pos="-0.0199 0 -0.001" quat="0.707106781187 0 -0.707106781187 0">
@@ -346,13 +346,13 @@
               <geom name="ring_pp_visual_0" class="visual" type="mesh" mesh="ring_pp__pp" rgba="0.2 0.21 0.23 1" />
               <geom name="ring_pp_visual_1" class="visual" type="mesh" mesh="ring_pp__skin" rgba="0.92 0.89 0.84 1" />
               <geom name="ring_pp_legacy_0" class="off" type="capsule" size="0.0095 0.0200249843945" pos="0.001 0 0.02" quat="0.999688036059 0 0.0249766002706 0" rgba="0.92 0.89 0.84 1" />
-              <geom name="ring_pp_primitive_0" class="off" type="capsule" size="0.0063851 0.0206738857135" pos="0.00171425 0.000262 0.01999675" quat="0.0116937997853 -7.45815392586e-05 -0.9999112858 -0.00637730457046" rgba="0.92 0.89 0.84 1" />
-              <geom name="ring_pp_convex_0" class="collision" type="mesh" mesh="ring_pp__convex_0" rgba="0.92 0.89 0.84 1" />
-              <geom name="ring_pp_convex_1" class="collision" type="mesh" mesh="ring_pp__convex_1" rgba="0.92 0.89 0.84 1" />
-              <geom name="ring_pp_convex_2" class="collision" type="mesh" mesh="ring_pp__convex_2" rgba="0.92 0.89 0.84 1" />
-              <geom name="ring_pp_convex_3" class="collision" type="mesh" mesh="ring_pp__convex_3" rgba="0.92 0.89 0.84 1" />
-              <geom name="ring_pp_convex_4" class="collision" type="mesh" mesh="ring_pp__convex_4" rgba="0.92 0.89 0.84 1" />
-              <geom name="ring_pp_convex_5" class="collision" type="mesh" mesh="ring_pp__convex_5" rgba="0.92 0.89 0.84 1" />
+              <geom name="ring_pp_primitive_0" class="collision" type="capsule" size="0.0063851 0.0206738857135" pos="0.00171425 0.000262 0.01999675" quat="0.0116937997853 -7.45815392586e-05 -0.9999112858 -0.00637730457046" rgba="0.92 0.89 0.84 1" />
+              <geom name="ring_pp_convex_0" class="off" type="mesh" mesh="ring_pp__convex_0" rgba="0.92 0.89 0.84 1" />
+              <geom name="ring_pp_convex_1" class="off" type="mesh" mesh="ring_pp__convex_1" rgba="0.92 0.89 0.84 1" />
+              <geom name="ring_pp_convex_2" class="off" type="mesh" mesh="ring_pp__convex_2" rgba="0.92 0.89 0.84 1" />
+              <geom name="ring_pp_convex_3" class="off" type="mesh" mesh="ring_pp__convex_3" rgba="0.92 0.89 0.84 1" />
+              <geom name="ring_pp_convex_4" class="off" type="mesh" mesh="ring_pp__convex_4" rgba="0.92 0.89 0.84 1" />
+              <geom name="ring_pp_convex_5" class="off" type="mesh" mesh="ring_pp__convex_5" rgba="0.92 0.89 0.84 1" />
               <geom name="ring_pp_mesh_2" class="off" type="mesh" mesh="ring_pp__pp" rgba="0.92 0.89 0.84 1" />
               <geom name="ring_pp_mesh_3" class="off" type="mesh" mesh="ring_pp__skin" rgba="0.92 0.89 0.84 1" />
               <site name="ring_mcp_site" class="frame" />
@@ -362,13 +362,13 @@
                 <geom name="ring_dp_visual_0" class="visual" type="mesh" mesh="ring_dp__ip" rgba="0.2 0.21 0.23 1" />
                 <geom name="ring_dp_visual_1" class="visual" type="mesh" mesh="ring_dp__skin" rgba="0.92 0.89 0.84 1" />
                 <geom name="ring_dp_legacy_0" class="off" type="capsule" size="0.0095 0.0179" pos="0 0 0.0179" rgba="0.92 0.89 0.84 1" />
-                <geom name="ring_dp_primitive_0" class="off" type="capsule" size="0.0066694 0.0189001403763" pos="0.00061435 3.64e-05 0.01883295" quat="0.0713923221984 -0.000131451999083 0.997446613155 0.00183656095278" rgba="0.92 0.89 0.84 1" />
-                <geom name="ring_dp_convex_0" class="collision" type="mesh" mesh="ring_dp__convex_0" rgba="0.92 0.89 0.84 1" />
-                <geom name="ring_dp_convex_1" class="collision" type="mesh" mesh="ring_dp__convex_1" rgba="0.92 0.89 0.84 1" />
-                <geom name="ring_dp_convex_2" class="collision" type="mesh" mesh="ring_dp__convex_2" rgba="0.92 0.89 0.84 1" />
-                <geom name="ring_dp_convex_3" class="collision" type="mesh" mesh="ring_dp__convex_3" rgba="0.92 0.89 0.84 1" />
-                <geom name="ring_dp_convex_4" class="collision" type="mesh" mesh="ring_dp__convex_4" rgba="0.92 0.89 0.84 1" />
-                <geom name="ring_dp_convex_5" class="collision" type="mesh" mesh="ring_dp__convex_5" rgba="0.92 0.89 0.84 1" />
+                <geom name="ring_dp_primitive_0" class="collision" type="capsule" size="0.0066694 0.0189001403763" pos="0.00061435 3.64e-05 0.01883295" quat="0.0713923221984 -0.000131451999083 0.997446613155 0.00183656095278" rgba="0.92 0.89 0.84 1" />
+                <geom name="ring_dp_convex_0" class="off" type="mesh" mesh="ring_dp__convex_0" rgba="0.92 0.89 0.84 1" />
+                <geom name="ring_dp_convex_1" class="off" type="mesh" mesh="ring_dp__convex_1" rgba="0.92 0.89 0.84 1" />
+                <geom name="ring_dp_convex_2" class="off" type="mesh" mesh="ring_dp__convex_2" rgba="0.92 0.89 0.84 1" />
+                <geom name="ring_dp_convex_3" class="off" type="mesh" mesh="ring_dp__convex_3" rgba="0.92 0.89 0.84 1" />
+                <geom name="ring_dp_convex_4" class="off" type="mesh" mesh="ring_dp__convex_4" rgba="0.92 0.89 0.84 1" />
+                <geom name="ring_dp_convex_5" class="off" type="mesh" mesh="ring_dp__convex_5" rgba="0.92 0.89 0.84 1" />
                 <geom name="ring_dp_mesh_2" class="off" type="mesh" mesh="ring_dp__ip" rgba="0.92 0.89 0.84 1" />
                 <geom name="ring_dp_mesh_3" class="off" type="mesh" mesh="ring_dp__skin" rgba="0.92 0.89 0.84 1" />
                 <site name="ring_tip" class="frame" pos="0 0 0.0453" />
@@ -380,10 +380,10 @@
             <joint name="pinky_abd" type="hinge" axis="0 0 -1" range="-0.573598775598 0.573598775598" />
             <inertial pos="-0.0088928316 1.1414377e-06 -0.000441764369" mass="0.0041" fullinertia="2.04704697e-07 2.94291183e-07 3.53190558e-07 -8.37476238e-13 -2.16756843e-08 -5.55995818e-12" />
             <geom name="pinky_ap_visual_0" class="visual" type="mesh" mesh="pinky_ap__ap" rgba="0.2 0.21 0.23 1" />
-            <geom name="pinky_ap_primitive_0" class="off" type="capsule" size="0.0064133 0.00760481972518" pos="-0.0107908 -0.00017075 -0.0004574" quat="0.683860522121 -0.000159616208767 -0.729612727278 -0.000170294985058" rgba="0.92 0.89 0.84 1" />
-            <geom name="pinky_ap_convex_0" class="collision" type="mesh" mesh="pinky_ap__convex_0" rgba="0.92 0.89 0.84 1" />
-            <geom name="pinky_ap_convex_1" class="collision" type="mesh" mesh="pinky_ap__convex_1" rgba="0.92 0.89 0.84 1" />
-            <geom name="pinky_ap_convex_2" class="collision" type="mesh" mesh="pinky_ap__convex_2" rgba="0.92 0.89 0.84 1" />
+            <geom name="pinky_ap_primitive_0" class="collision" type="capsule" size="0.0064133 0.00760481972518" pos="-0.0107908 -0.00017075 -0.0004574" quat="0.683860522121 -0.000159616208767 -0.729612727278 -0.000170294985058" rgba="0.92 0.89 0.84 1" />
+            <geom name="pinky_ap_convex_0" class="off" type="mesh" mesh="pinky_ap__convex_0" rgba="0.92 0.89 0.84 1" />
+            <geom name="pinky_ap_convex_1" class="off" type="mesh" mesh="pinky_ap__convex_1" rgba="0.92 0.89 0.84 1" />
+            <geom name="pinky_ap_convex_2" class="off" type="mesh" mesh="pinky_ap__convex_2" rgba="0.92 0.89 0.84 1" />
             <geom name="pinky_ap_mesh_1" class="off" type="mesh" mesh="pinky_ap__ap" rgba="0.92 0.89 0.84 1" />
             <site name="pinky_abd_site" class="frame" />
             <body name="pinky_pp" pos="-0.0178 0 -0.001" quat="0.707106781187 0 -0.707106781187 0">
@@ -392,13 +392,13 @@
               <geom name="pinky_pp_visual_0" class="visual" type="mesh" mesh="pinky_pp__pp" rgba="0.2 0.21 0.23 1" />
               <geom name="pinky_pp_visual_1" class="visual" type="mesh" mesh="pinky_pp__skin" rgba="0.92 0.89 0.84 1" />
               <geom name="pinky_pp_legacy_0" class="off" type="capsule" size="0.0085 0.0155080624193" pos="0.0005 0 0.0155" quat="0.999870020138 0 0.0161227426373 0" rgba="0.92 0.89 0.84 1" />
-              <geom name="pinky_pp_primitive_0" class="off" type="capsule" size="0.0054863 0.0168358778056" pos="0.00145805 5.55e-05 0.01693315" quat="0.999998102181 0.00172251374967 -0.000910262876197 1.56794329574e-06" rgba="0.92 0.89 0.84 1" />
-              <geom name="pinky_pp_convex_0" class="collision" type="mesh" mesh="pinky_pp__convex_0" rgba="0.92 0.89 0.84 1" />
-              <geom name="pinky_pp_convex_1" class="collision" type="mesh" mesh="pinky_pp__convex_1" rgba="0.92 0.89 0.84 1" />
-              <geom name="pinky_pp_convex_2" class="collision" type="mesh" mesh="pinky_pp__convex_2" rgba="0.92 0.89 0.84 1" />
-              <geom name="pinky_pp_convex_3" class="collision" type="mesh" mesh="pinky_pp__convex_3" rgba="0.92 0.89 0.84 1" />
-              <geom name="pinky_pp_convex_4" class="collision" type="mesh" mesh="pinky_pp__convex_4" rgba="0.92 0.89 0.84 1" />
-              <geom name="pinky_pp_convex_5" class="collision" type="mesh" mesh="pinky_pp__convex_5" rgba="0.92 0.89 0.84 1" />
+              <geom name="pinky_pp_primitive_0" class="collision" type="capsule" size="0.0054863 0.0168358778056" pos="0.00145805 5.55e-05 0.01693315" quat="0.999998102181 0.00172251374967 -0.000910262876197 1.56794329574e-06" rgba="0.92 0.89 0.84 1" />
+              <geom name="pinky_pp_convex_0" class="off" type="mesh" mesh="pinky_pp__convex_0" rgba="0.92 0.89 0.84 1" />
+              <geom name="pinky_pp_convex_1" class="off" type="mesh" mesh="pinky_pp__convex_1" rgba="0.92 0.89 0.84 1" />
+              <geom name="pinky_pp_convex_2" class="off" type="mesh" mesh="pinky_pp__convex_2" rgba="0.92 0.89 0.84 1" />
+              <geom name="pinky_pp_convex_3" class="off" type="mesh" mesh="pinky_pp__convex_3" rgba="0.92 0.89 0.84 1" />
+              <geom name="pinky_pp_convex_4" class="off" type="mesh" mesh="pinky_pp__convex_4" rgba="0.92 0.89 0.84 1" />
+              <geom name="pinky_pp_convex_5" class="off" type="mesh" mesh="pinky_pp__convex_5" rgba="0.92 0.89 0.84 1" />
               <geom name="pinky_pp_mesh_2" class="off" type="mesh" mesh="pinky_pp__pp" rgba="0.92 0.89 0.84 1" />
               <geom name="pinky_pp_mesh_3" class="off" type="mesh" mesh="pinky_pp__skin" rgba="0.92 0.89 0.84 1" />
               <site name="pinky_mcp_site" class="frame" />
@@ -408,13 +408,13 @@
                 <geom name="pinky_dp_visual_0" class="visual" type="mesh" mesh="pinky_dp__ip" rgba="0.2 0.21 0.23 1" />
                 <geom name="pinky_dp_visual_1" class="visual" type="mesh" mesh="pinky_dp__skin" rgba="0.92 0.89 0.84 1" />
                 <geom name="pinky_dp_legacy_0" class="off" type="capsule" size="0.0085 0.0149" pos="0 0 0.0149" rgba="0.92 0.89 0.84 1" />
-                <geom name="pinky_dp_primitive_0" class="off" type="capsule" size="0.0061603 0.0151025737622" pos="-0.00032005 7.35e-05 0.0160246" quat="0.0977417018987 -0.000188008149501 0.995209957644 0.00191430657403" rgba="0.92 0.89 0.84 1" />
-                <geom name="pinky_dp_convex_0" class="collision" type="mesh" mesh="pinky_dp__convex_0" rgba="0.92 0.89 0.84 1" />
-                <geom name="pinky_dp_convex_1" class="collision" type="mesh" mesh="pinky_dp__convex_1" rgba="0.92 0.89 0.84 1" />
-                <geom name="pinky_dp_convex_2" class="collision" type="mesh" mesh="pinky_dp__convex_2" rgba="0.92 0.89 0.84 1" />
-                <geom name="pinky_dp_convex_3" class="collision" type="mesh" mesh="pinky_dp__convex_3" rgba="0.92 0.89 0.84 1" />
-                <geom name="pinky_dp_convex_4" class="collision" type="mesh" mesh="pinky_dp__convex_4" rgba="0.92 0.89 0.84 1" />
-                <geom name="pinky_dp_convex_5" class="collision" type="mesh" mesh="pinky_dp__convex_5" rgba="0.92 0.89 0.84 1" />
+                <geom name="pinky_dp_primitive_0" class="collision" type="capsule" size="0.0061603 0.0151025737622" pos="-0.00032005 7.35e-05 0.0160246" quat="0.0977417018987 -0.000188008149501 0.995209957644 0.00191430657403" rgba="0.92 0.89 0.84 1" />
+                <geom name="pinky_dp_convex_0" class="off" type="mesh" mesh="pinky_dp__convex_0" rgba="0.92 0.89 0.84 1" />
+                <geom name="pinky_dp_convex_1" class="off" type="mesh" mesh="pinky_dp__convex_1" rgba="0.92 0.89 0.84 1" />
+                <geom name="pinky_dp_convex_2" class="off" type="mesh" mesh="pinky_dp__convex_2" rgba="0.92 0.89 0.84 1" />
+                <geom name="pinky_dp_convex_3" class="off" type="mesh" mesh="pinky_dp__convex_3" rgba="0.92 0.89 0.84 1" />
+                <geom name="pinky_dp_convex_4" class="off" type="mesh" mesh="pinky_dp__convex_4" rgba="0.92 0.89 0.84 1" />
+                <geom name="pinky_dp_convex_5" class="off" type="mesh" mesh="pinky_dp__convex_5" rgba="0.92 0.89 0.84 1" />
                 <geom name="pinky_dp_mesh_2" class="off" type="mesh" mesh="pinky_dp__ip" rgba="0.92 0.89 0.84 1" />
                 <geom name="pinky_dp_mesh_3" class="off" type="mesh" mesh="pinky_dp__skin" rgba="0.92 0.89 0.84 1" />
                 <site name="pinky_tip" class="frame" pos="0 0 0.0383" />

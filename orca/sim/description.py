@@ -514,7 +514,7 @@ def _cad_geoms(link: Link, entry: dict) -> tuple[Geom, ...]:
 
 
 @cache
-def cad_description(side: Side = "right", collision: str = "convex", inertia: str = "cad") -> HandDescription:
+def cad_description(side: Side = "right", collision: str = "primitive", inertia: str = "cad") -> HandDescription:
     """The hand with the published CAD: mesh visuals, every collision set (``collision`` on by default, the others
     off in the file and switched at load, :func:`orca.sim.physics.load_model`), and the CAD inertias
     (``inertia="cad"``) or the primitive description's (``"legacy"``: the dynamics the cube plan was tuned on).

@@ -41,7 +41,7 @@ def hand_cad_urdf_path(side: Side = "right") -> Path:
 
 
 def hand_cad_mjcf_path(side: Side = "right") -> Path:
-    """The CAD Orcahand v2 MJCF for ``side``: mesh visuals, every collision set (``convex`` on; switch with
+    """The CAD Orcahand v2 MJCF for ``side``: mesh visuals, every collision set (``primitive`` on; switch with
     :func:`orca.sim.physics.load_model`'s ``collision=``), CAD inertias; joints, sites, actuators as
     :func:`hand_mjcf_path`."""
     return _existing(models_dir() / "mjcf" / f"orcahand_{_side(side)}_cad.xml")

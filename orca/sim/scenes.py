@@ -100,7 +100,7 @@ def _cube(root, side: Side) -> None:
 
 #: the collision set each scene has on by default (``hand.collision`` / ``collision=`` switch it at load).  The cube
 #: scenes keep the primitives (and inertias) the cube plan (models/plans/cube_right.npz) was optimised on.
-SCENE_COLLISION = {"hand": "convex", "cube": "legacy"}
+SCENE_COLLISION = {"hand": "primitive", "cube": "legacy"}
 
 
 def scene_description(kind: str, side: Side):
