@@ -113,7 +113,7 @@ def bench_steps(rounds: int, n: int, warmup: int = 300) -> list[tuple[str, float
     rows: list[tuple[str, float, float | None]] = [("peer orca-sim OrcaHandRight-v0 (mesh collisions)",
                                                     statistics.median(res["peer"]), None)]
     for c in COLLISION_SETS:
-        default = " (default)" if c == "convex" else ""
+        default = " (default)" if c == "primitive" else ""
         rows.append((f"orca OrcaHandRight-v1, collision={c}{default}", statistics.median(res[c]),
                      ratio(res[c], res["peer"])))
     rows.append(("orca OrcaHandRightCubeOrientation-v1 (collision=legacy)", statistics.median(res["cube"]),

@@ -131,3 +131,12 @@ def test_cube_scenes_keep_the_dynamics_the_plan_was_optimised_on():
         assert [int(g.type[0]) for g in geoms] == [
             {"capsule": 3, "box": 6, "sphere": 2, "cylinder": 5}[g.kind] for g in link.collision
         ]
+
+
+def test_meshes_from_a_folder_that_is_not_the_cad_is_one_clear_error(tmp_path, capsys):
+    pytest.importorskip("trimesh")
+    pytest.importorskip("fast_simplification")
+    from orca.sim.generate import main
+
+    assert main(["--meshes", str(tmp_path)]) == 2
+    assert "not an orcahand_description checkout" in capsys.readouterr().err
