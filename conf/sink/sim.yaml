@@ -2,6 +2,7 @@
 type: sim
 scene: null          # null = the task's scene (task=cube), else hand_<side>
 viewer: false        # true: MuJoCo's passive viewer (needs a display)
+collision: null      # the hand's collision set: legacy | primitive | convex | mesh; null = the task's / scene's default
 cameras: []          # any of [top, wrist]
 camera_width: 224
 camera_height: 224

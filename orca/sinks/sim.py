@@ -28,6 +28,8 @@ CAMERAS = ("top", "wrist")
 class SimSinkConfig(ComponentConfig):
     scene: str | None = Field(None, description="scene name or MJCF path; None = the task's scene, else hand_<side>")
     viewer: bool = Field(False, description="open MuJoCo's passive viewer (needs a display)")
+    collision: str | None = Field(None, pattern="^(legacy|primitive|convex|mesh)$",
+                                  description="the hand's collision set; None = the task's, else the scene's default")
     cameras: list[str] = Field(default_factory=list, description="cameras published as Image ports: top, wrist")
     camera_width: int = Field(224, ge=16, le=1280, description="image width (px)")
     camera_height: int = Field(224, ge=16, le=960, description="image height (px)")
@@ -75,7 +77,12 @@ class SimSink(HandSink):
     def make_hand(self) -> BaseHand:
         from orca.sim.hand import SimOrcaHand
 
-        return SimOrcaHand(self.ctx.hand, scene=self.scene_name(), viewer=self.config.viewer)
+        collision = self.config.collision
+        if collision is None and not self.config.scene:
+            task = self.ctx.task or {}
+            if str(task.get("entry_point", "")).startswith("orca.sim."):
+                collision = task.get("collision")
+        return SimOrcaHand(self.ctx.hand, scene=self.scene_name(), viewer=self.config.viewer, collision=collision)
 
     def start(self) -> None:
         super().start()

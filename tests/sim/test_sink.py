@@ -107,3 +107,14 @@ def test_deterministic_runs_repeat_exactly():
     assert len(first) == 60 * 17, f"recorded {len(first) // 17} observations of 60 ticks"  # not vacuously equal
     assert np.ptp(np.reshape(first, (60, 17)), axis=0).max() > 0.1  # the hand moved: the runs had something to agree on
     assert first == second
+
+
+def test_collision_set_is_a_sink_option():
+    cfg = compose(["source=poses", "sink=sim", "sink.collision=convex", "pipeline.max_ticks=3", *DET])
+    p = build_pipeline(cfg)
+    p.run()
+    m = p.nodes["sink"].hand.mj_model
+    names = [m.geom(i).name for i in range(m.ngeom)]
+    assert any("_convex_" in n for n in names) and not any("_primitive_" in n for n in names)
+    with pytest.raises(ConfigError, match="collision"):
+        build_pipeline(compose(["source=poses", "sink=sim", "sink.collision=voxels", *DET]))
