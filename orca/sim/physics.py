@@ -35,40 +35,50 @@ def scene_file(scene: str | Path) -> Path:
 _SET_GEOM = re.compile(r"^(?P<link>.+)_(?P<set>legacy|primitive|convex|mesh)_\d+$")
 
 
-def collision_sets(spec: Any) -> set[str]:
-    """The collision sets (``legacy``, ``primitive``, ``convex``, ``mesh``) a scene's hand carries."""
-    return {m.group("set") for g in spec.geoms if (m := _SET_GEOM.match(g.name))}
+def _pruned_xml(path: Path, visuals: bool, collision: str | None) -> str:
+    """The scene's MJCF text without what this load does not need: the collision sets that stay off (and, with
+    ``visuals=False``, the geoms that only show), the meshes nobody uses then; the chosen set switched on.  Text
+    edits, not MjSpec deletes (those cost ~2 ms each, ~0.5 s for a CAD scene)."""
+    import xml.etree.ElementTree as ET
 
-
-def select_collision(spec: Any, collision: str) -> None:
-    """Switch the hand's collision set to ``collision`` in ``spec``: its geoms collide (hand or structure bits, as
-    the file's active set), every other set's geoms are deleted."""
     from orca.sim.cad import COLLISION_SETS
-    from orca.sim.mjcf_writer import (COLLISION_GROUP, HAND_CONAFFINITY, HAND_CONTYPE, STRUCTURE_CONAFFINITY,
-                                      STRUCTURE_CONTYPE, STRUCTURE_LINKS)
+    from orca.sim.mjcf_writer import STRUCTURE_LINKS
 
-    if collision not in COLLISION_SETS:
+    if collision is not None and collision not in COLLISION_SETS:
         raise OrcaError(f"hand collision must be one of {', '.join(COLLISION_SETS)}, not {collision!r}")
-    have = collision_sets(spec)
-    if collision not in have:
+    root = ET.parse(path).getroot()
+    have: set[str] = set()
+    for parent in list(root.iter()):
+        for geom in [c for c in parent if c.tag == "geom"]:
+            m = _SET_GEOM.match(geom.get("name", ""))
+            cls = geom.get("class")
+            if m is not None:
+                have.add(m.group("set"))
+                on = cls != "off" if collision is None else m.group("set") == collision
+                if not on:
+                    parent.remove(geom)
+                    continue
+                geom.set("class", "structure" if m.group("link") in STRUCTURE_LINKS else "collision")
+            elif not visuals and (cls == "visual" or (geom.get("contype") == "0" and geom.get("conaffinity") == "0"
+                                                      and geom.get("density") == "0")):
+                parent.remove(geom)
+    if collision is not None and collision not in have:
         raise OrcaError(f"this scene has no '{collision}' collision set (it has {', '.join(sorted(have)) or 'none'}): "
                         "use a generated CAD scene (models/mjcf/scenes) or leave the collision option unset")
-    for geom in list(spec.geoms):
-        m = _SET_GEOM.match(geom.name)
-        if m is None:
-            continue
-        if m.group("set") != collision:
-            spec.delete(geom)
-            continue
-        structure = m.group("link") in STRUCTURE_LINKS
-        geom.contype = STRUCTURE_CONTYPE if structure else HAND_CONTYPE
-        geom.conaffinity = STRUCTURE_CONAFFINITY if structure else HAND_CONAFFINITY
-        geom.group = COLLISION_GROUP
+    used = {g.get("mesh") for g in root.iter("geom")}
+    for asset in root.iter("asset"):
+        for mesh in [c for c in asset if c.tag == "mesh" and c.get("name") not in used]:
+            asset.remove(mesh)
+    compiler = root.find("compiler")
+    if compiler is not None and compiler.get("meshdir"):
+        compiler.set("meshdir", str((path.parent / compiler.get("meshdir", "")).resolve()))
+    return ET.tostring(root, encoding="unicode")
 
 
 def load_model(scene: str | Path, *, visuals: bool = True, collision: str | None = None) -> Any:
     """Compile a scene (name or MJCF path); ``visuals=False`` drops the geoms that only show (the physics copy);
-    ``collision`` switches the hand's collision set (None: the scene's default, see docs/sim.md)."""
+    ``collision`` switches the hand's collision set (None: the scene's default, see docs/sim.md).  The collision
+    sets left off are never compiled."""
     from orca.sim._gl import ensure_gl_backend
 
     ensure_gl_backend()
@@ -76,12 +86,9 @@ def load_model(scene: str | Path, *, visuals: bool = True, collision: str | None
 
     path = scene_file(scene)
     try:
-        if visuals and collision is None:
-            return mujoco.MjModel.from_xml_path(str(path))
-        spec = mujoco.MjSpec.from_file(str(path))
-        if collision is not None:
-            select_collision(spec, collision)
-        if not visuals:
+        xml = _pruned_xml(path, visuals, collision)
+        spec = mujoco.MjSpec.from_string(xml)
+        if not visuals:  # whatever else only shows (geoms whose defaults make them visual), as before
             for geom in [g for g in spec.geoms if g.contype == 0 and g.conaffinity == 0 and g.density == 0]:
                 spec.delete(geom)
         return spec.compile()
