@@ -72,7 +72,19 @@ def _pruned_xml(path: Path, visuals: bool, collision: str | None) -> str:
     compiler = root.find("compiler")
     if compiler is not None and compiler.get("meshdir"):
         compiler.set("meshdir", str((path.parent / compiler.get("meshdir", "")).resolve()))
+    else:
+        for mesh in root.iter("mesh"):
+            if mesh.get("file") and not Path(mesh.get("file", "")).is_absolute():
+                mesh.set("file", str((path.parent / mesh.get("file", "")).resolve()))
     return ET.tostring(root, encoding="unicode")
+
+
+def _text_prunable(path: Path) -> bool:
+    """A scene whose only external files are meshes (every generated scene): it can be compiled from text."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.parse(path).getroot()
+    return root.find(".//include") is None and not any(el.get("file") for el in root.iter() if el.tag != "mesh")
 
 
 def load_model(scene: str | Path, *, visuals: bool = True, collision: str | None = None) -> Any:
@@ -86,8 +98,12 @@ def load_model(scene: str | Path, *, visuals: bool = True, collision: str | None
 
     path = scene_file(scene)
     try:
-        xml = _pruned_xml(path, visuals, collision)
-        spec = mujoco.MjSpec.from_string(xml)
+        if _text_prunable(path):
+            spec = mujoco.MjSpec.from_string(_pruned_xml(path, visuals, collision))
+        elif collision is not None:
+            raise OrcaError(f"{path} includes other files: the collision option works on generated scenes only")
+        else:
+            spec = mujoco.MjSpec.from_file(str(path))
         if not visuals:  # whatever else only shows (geoms whose defaults make them visual), as before
             for geom in [g for g in spec.geoms if g.contype == 0 and g.conaffinity == 0 and g.density == 0]:
                 spec.delete(geom)
