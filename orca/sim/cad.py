@@ -25,7 +25,9 @@ mesh as its convex hull, as the official MJCF and orca-sim do).
 
 from __future__ import annotations
 
+import itertools
 import json
+import logging
 import math
 import shutil
 from dataclasses import dataclass
@@ -36,6 +38,7 @@ import numpy as np
 
 from orca.errors import OrcaError
 
+log = logging.getLogger(__name__)
 COLLISION_SETS = ("legacy", "primitive", "convex", "mesh")
 #: printed skin and structural parts (the official MJCF's "white" and "black" materials, as orca's palette)
 IVORY = (0.92, 0.89, 0.84, 1.0)
@@ -186,7 +189,7 @@ def _capsule_samples(a, b, r, n, rng) -> np.ndarray:
     u /= np.linalg.norm(u)
     v = np.cross(axis, u)
     side, caps = 2 * math.pi * r * length, 4 * math.pi * r * r
-    n_side = int(round(n * side / (side + caps)))
+    n_side = round(n * side / (side + caps))
     phi = rng.uniform(0, 2 * math.pi, n_side)
     t = rng.uniform(0, length, n_side)
     pts = [a + t[:, None] * axis + r * (np.cos(phi)[:, None] * u + np.sin(phi)[:, None] * v)]
@@ -323,14 +326,15 @@ def _convex_pieces(trimesh, fs, parts: list, slabs: int) -> list:
         axis = vt[0]
         t = (np.asarray(part.vertices) - centre) @ axis
         cuts = np.linspace(t.min(), t.max(), slabs + 1)
-        for lo, hi in zip(cuts[:-1], cuts[1:], strict=True):
+        for lo, hi in itertools.pairwise(cuts):
             piece = part.slice_plane(centre + axis * lo, axis, cap=False)
             piece = piece.slice_plane(centre + axis * hi, -axis, cap=False) if piece is not None else None
             if piece is None or len(piece.vertices) < 4:
                 continue
             try:
                 hull = piece.convex_hull
-            except Exception:  # noqa: BLE001 - a degenerate (flat) slab: no volume to collide with
+            except Exception as e:  # noqa: BLE001 - a degenerate (flat) slab: no volume to collide with
+                log.debug("slab skipped: %s", e)
                 continue
             if hull.volume < 1e-9:
                 continue
@@ -364,7 +368,9 @@ def _inertia(trimesh, parts: list, mass: float) -> tuple[list[float], list[list[
 
 
 def _shape_json(s: _Shape) -> dict[str, Any]:
-    r6 = lambda a: [round(float(v), 7) for v in np.asarray(a).reshape(-1)]  # noqa: E731
+    def r6(a: Any) -> list[float]:
+        return [round(float(v), 7) for v in np.asarray(a).reshape(-1)]
+
     if s.kind == "capsule":
         return {"kind": "capsule", "from": r6(s.params["a"]), "to": r6(s.params["b"]), "radius": round(s.params["r"], 7)}
     return {"kind": "box", "centre": r6(s.params["centre"]), "rot": r6(s.params["rot"]), "half": r6(s.params["half"])}
@@ -395,7 +401,7 @@ def derive(source: Path, models: Path, log=print) -> dict[str, Any]:
             name = f"{link}__{p.name}.stl"
             _write_stl(small, out / "right" / name)
             _write_stl(_mirror(trimesh, small), out / "left" / name)
-            visual.append({"file": name, "rgba": list(p.rgba), "faces": int(len(small.faces))})
+            visual.append({"file": name, "rgba": list(p.rgba), "faces": len(small.faces)})
         cad_pts = _outer_samples(trimesh, full, decimated, FIT_SAMPLES, rng)
         candidates = [_fit_capsule(cad_pts, rng), _fit_box(trimesh, union)]
         fits = [_fit_distance([c], cad_pts, union, rng) for c in candidates]
@@ -434,9 +440,10 @@ def fit_table(data: dict[str, Any]) -> str:
             "|---|---|---|---|"]
     for link, d in data["links"].items():
         f, m = d["fit_mm"], d.get("median_mm", {})
-        cell = lambda k, extra: f"{f[k]:.1f} / {m.get(k, float('nan')):.1f} ({extra})"  # noqa: E731
-        rows.append(f"| {link} | {cell('primitive', d['primitive'][0]['kind'])} | {cell('convex', len(d['convex']))} "
-                    f"| {cell('mesh', len(d['visual']))} |")
+        cells = [f"{f[k]:.1f} / {m.get(k, float('nan')):.1f} ({extra})"
+                 for k, extra in (("primitive", d["primitive"][0]["kind"]), ("convex", len(d["convex"])),
+                                  ("mesh", len(d["visual"])))]
+        rows.append(f"| {link} | {' | '.join(cells)} |")
     return "\n".join(rows)
 
 
