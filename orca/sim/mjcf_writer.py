@@ -161,10 +161,11 @@ def _add_mesh_assets(root, desc: HandDescription) -> None:
     """One mesh asset per ``models/meshes/<side>/`` file the description uses (read from the committed files)."""
     from orca.paths import models_dir
 
-    files = dict.fromkeys(g.mesh for link in desc.links for g in link.geoms if g.kind == "mesh")
+    files = dict.fromkeys(g.mesh for link in desc.links for g in link.geoms if g.kind == "mesh" and g.mesh)
     folder = models_dir() / "meshes" / desc.side
     for f in files:
-        root.asset.add("mesh", name=mesh_asset_name(f), file=str(folder / f))  # type: ignore[arg-type]
+        if f is not None:
+            root.asset.add("mesh", name=mesh_asset_name(f), file=str(folder / f))
 
 
 def meshdir(desc: HandDescription, depth: int) -> str | None:
