@@ -11,6 +11,7 @@ only when a frame is drawn.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -31,9 +32,65 @@ def scene_file(scene: str | Path) -> Path:
     return path
 
 
-def load_model(scene: str | Path, *, visuals: bool = True, tactile: bool = False) -> Any:
+_SET_GEOM = re.compile(r"^(?P<link>.+)_(?P<set>legacy|primitive|convex|mesh)_\d+$")
+
+
+def _pruned_xml(path: Path, visuals: bool, collision: str | None) -> str:
+    """The scene's MJCF text without what this load does not need: the collision sets that stay off (and, with
+    ``visuals=False``, the geoms that only show), the meshes nobody uses then; the chosen set switched on.  Text
+    edits, not MjSpec deletes (those cost ~2 ms each, ~0.5 s for a CAD scene)."""
+    import xml.etree.ElementTree as ET
+
+    from orca.sim.cad import COLLISION_SETS
+    from orca.sim.mjcf_writer import STRUCTURE_LINKS
+
+    if collision is not None and collision not in COLLISION_SETS:
+        raise OrcaError(f"hand collision must be one of {', '.join(COLLISION_SETS)}, not {collision!r}")
+    root = ET.parse(path).getroot()
+    have: set[str] = set()
+    for parent in list(root.iter()):
+        for geom in [c for c in parent if c.tag == "geom"]:
+            m = _SET_GEOM.match(geom.get("name", ""))
+            cls = geom.get("class")
+            if m is not None:
+                have.add(m.group("set"))
+                on = cls != "off" if collision is None else m.group("set") == collision
+                if not on:
+                    parent.remove(geom)
+                    continue
+                geom.set("class", "structure" if m.group("link") in STRUCTURE_LINKS else "collision")
+            elif not visuals and (cls == "visual" or (geom.get("contype") == "0" and geom.get("conaffinity") == "0"
+                                                      and geom.get("density") == "0")):
+                parent.remove(geom)
+    if collision is not None and collision not in have:
+        raise OrcaError(f"this scene has no '{collision}' collision set (it has {', '.join(sorted(have)) or 'none'}): "
+                        "use a generated CAD scene (models/mjcf/scenes) or leave the collision option unset")
+    used = {g.get("mesh") for g in root.iter("geom")}
+    for asset in root.iter("asset"):
+        for mesh in [c for c in asset if c.tag == "mesh" and c.get("name") not in used]:
+            asset.remove(mesh)
+    compiler = root.find("compiler")
+    if compiler is not None and compiler.get("meshdir"):
+        compiler.set("meshdir", str((path.parent / compiler.get("meshdir", "")).resolve()))
+    else:
+        for mesh in root.iter("mesh"):
+            if mesh.get("file") and not Path(mesh.get("file", "")).is_absolute():
+                mesh.set("file", str((path.parent / mesh.get("file", "")).resolve()))
+    return ET.tostring(root, encoding="unicode")
+
+
+def _text_prunable(path: Path) -> bool:
+    """A scene whose only external files are meshes (every generated scene): it can be compiled from text."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.parse(path).getroot()
+    return root.find(".//include") is None and not any(el.get("file") for el in root.iter() if el.tag != "mesh")
+
+
+def load_model(scene: str | Path, *, visuals: bool = True, collision: str | None = None, tactile: bool = False) -> Any:
     """Compile a scene (name or MJCF path); ``visuals=False`` drops the geoms that only show (the physics copy);
-    ``tactile=True`` adds the fingertip touch sensors (:mod:`orca.sim.sensors`)."""
+    ``collision`` switches the hand's collision set (None: the scene's default, see docs/sim.md).  The collision
+    sets left off are never compiled.  ``tactile=True`` adds the fingertip touch sensors (:mod:`orca.sim.sensors`)."""
     from orca.sim._gl import ensure_gl_backend
 
     ensure_gl_backend()
@@ -41,10 +98,13 @@ def load_model(scene: str | Path, *, visuals: bool = True, tactile: bool = False
 
     path = scene_file(scene)
     try:
-        if visuals and not tactile:
-            return mujoco.MjModel.from_xml_path(str(path))
-        spec = mujoco.MjSpec.from_file(str(path))
-        if not visuals:
+        if _text_prunable(path):
+            spec = mujoco.MjSpec.from_string(_pruned_xml(path, visuals, collision))
+        elif collision is not None:
+            raise OrcaError(f"{path} includes other files: the collision option works on generated scenes only")
+        else:
+            spec = mujoco.MjSpec.from_file(str(path))
+        if not visuals:  # whatever else only shows (geoms whose defaults make them visual), as before
             for geom in [g for g in spec.geoms if g.contype == 0 and g.conaffinity == 0 and g.density == 0]:
                 spec.delete(geom)
         if tactile:
@@ -63,11 +123,11 @@ class RenderMirror:
     the same and a state copies across as-is.
     """
 
-    def __init__(self, scene: str | Path) -> None:
+    def __init__(self, scene: str | Path, collision: str | None = None) -> None:
         import mujoco
 
         self._mj = mujoco
-        self.model = load_model(scene)
+        self.model = load_model(scene, collision=collision)
         self.data = mujoco.MjData(self.model)
 
     def sync(self, data: Any) -> Any:

@@ -42,6 +42,8 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         frame_skip: int | None = None,
         max_episode_steps: int | None = None,
         tactile: bool = False,
+        collision: str | None = None,
+        randomize: bool | dict[str, Any] | None = None,
     ) -> None:
         super().__init__()
         from orca.sim._gl import ensure_gl_backend
@@ -52,17 +54,27 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         from orca.core.hand_model import default_hand_model
         from orca.sim.physics import HandIndex, load_model
 
+        from orca.sim.viewer import has_display
+
         self.task: TaskSpec = task if isinstance(task, TaskSpec) else load_task(task or self.default_task)
         if render_mode not in (None, *self.metadata["render_modes"]):
             raise OrcaError(f"render_mode must be one of None, 'rgb_array', 'human', not {render_mode!r}")
+        # `human` opens a window: where there is no display this instance offers rgb_array only (what Gymnasium's
+        # env checker and vectorised envs read), and asking for `human` says why it cannot be
+        modes = list(self.metadata["render_modes"]) if has_display() else ["rgb_array"]
+        if render_mode == "human" and "human" not in modes:
+            raise OrcaError("render_mode='human' needs a display and none is set (DISPLAY/WAYLAND_DISPLAY): use "
+                            "render_mode='rgb_array' headless, or run from a desktop session")
         self.render_mode = render_mode
-        self.metadata = {**self.metadata, "render_fps": self.task.render_fps}
+        self.metadata = {**self.metadata, "render_modes": modes, "render_fps": self.task.render_fps}
         self._mj = mujoco
         self._mj_step = mujoco.mj_step
         self.scene = self.task.scene or f"hand_{self.task.side}"
+        #: the hand's collision set (None: the scene's default; the cube task's is the one its plan was tuned on)
+        self.collision = collision if collision is not None else self.task.collision
+        self.model = # physics; renders use the full scene (RenderMirror)
         self.tactile = bool(tactile)
-        # physics; renders use the full scene (RenderMirror)
-        self.model = load_model(self.scene, visuals=False, tactile=self.tactile)
+        self.model = load_model(self.scene, visuals=False, collision=self.collision, tactile=self.tactile)
         self.data = mujoco.MjData(self.model)
         self.index = HandIndex.of(self.model)
         self.frame_skip = int(frame_skip or self.task.frame_skip)
@@ -91,9 +103,43 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
 
             self._touch = TouchIndex(self.model)
         self._setup()
+        self.randomize_spec = self._randomize_spec(randomize)
+        self._randomizer: Any = None
+        if self.randomize_spec.enabled:
+            from orca.sim.randomize import Randomizer
+
+            self._randomizer = Randomizer(self.randomize_spec, self.model, self.index.ctrl, self.index.qvel,
+                                          self._randomized_object())
         self._reset_state({})
         obs = self._observation()
         self.observation_space = spaces.Box(-np.inf, np.inf, shape=obs.shape, dtype=np.float64)
+
+    def _randomize_spec(self, randomize: bool | dict[str, Any] | None):
+        from pydantic import ValidationError
+
+        from orca.sim.tasks import RandomizeSpec
+
+        spec = self.task.randomize
+        if randomize is None:
+            return spec
+        if isinstance(randomize, bool):
+            return spec.model_copy(update={"enabled": randomize})
+        try:
+            return RandomizeSpec.model_validate({**spec.model_dump(), "enabled": True, **dict(randomize)})
+        except ValidationError as e:
+            err = e.errors()[0]
+            where = ".".join(str(p) for p in err["loc"])
+            raise OrcaError(f"randomize{'.' + where if where else ''}: {err['msg']} (keys: "
+                            f"{', '.join(RandomizeSpec.model_fields)})") from None
+
+    @property
+    def randomization(self) -> Any:
+        """What the last reset drew (:class:`orca.sim.randomize.Draw`), None with randomisation off."""
+        return None if self._randomizer is None else self._randomizer.draw
+
+    def _randomized_object(self) -> int | None:
+        """Body id of the task object whose mass and size are randomised (none in the hand envs)."""
+        return None
 
     # --- what subclasses specialise ----------------------------------------------------------------------------
     def _setup(self) -> None:
@@ -161,7 +207,14 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         opts = self._check_options(options)
         self._mj.mj_resetData(self.model, self.data)
         self._badctrl_seen = 0
+        r = self._randomizer
+        if r is not None:  # drawn before the state, so the object's size and the servos are this episode's
+            r.apply(r.sample(self.np_random, list(self.task.cameras)))
         self._reset_state(opts)
+        if r is not None:
+            r.reset_latency(self.data.ctrl[self._hand_c])
+            if self._mirror is not None:
+                r.apply_render(self._mirror.model, self._object_name())
         self._steps = 0
         if self.render_mode == "human":
             self.render()
@@ -169,12 +222,18 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
 
     def step(self, action):
         d = self.data
+        a = np.asarray(action, dtype=np.float64)
+        if a.shape != self._lo.shape:
+            raise OrcaError(f"the action must be {len(self._lo)} joint targets (rad, canonical order), got shape {a.shape}")
+        # rejected before anything is stepped (the state is untouched): a NaN would otherwise reach the servos
+        if not np.isfinite(a.sum()):
+            raise OrcaError(f"the action holds NaN or inf ({a.tolist()}): give {len(self._lo)} finite joint targets "
+                            "(rad); nothing was stepped")
+        if self._randomizer is not None:
+            a = self._randomizer.delay(a)
         # MuJoCo clamps each target into its actuator's ctrlrange (the ROM) inside the step, exactly like a clip
-        d.ctrl[self._hand_c] = action
+        d.ctrl[self._hand_c] = a
         self._mj_step(self.model, d, self.frame_skip)
-        if d.warning[self._badctrl].number != self._badctrl_seen:
-            self._badctrl_seen = d.warning[self._badctrl].number
-            raise OrcaError("the action holds NaN or inf (MuJoCo zeroed the controls): give 17 finite joint targets (rad)")
         self._steps += 1
         reward, terminated, info = self._reward_done()
         truncated = self.max_episode_steps is not None and self._steps >= self.max_episode_steps and not terminated
@@ -200,8 +259,14 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         if self._mirror is None:
             from orca.sim.physics import RenderMirror
 
-            self._mirror = RenderMirror(self.scene)
+            self._mirror = RenderMirror(self.scene, self.collision)
+            if self._randomizer is not None:
+                self._randomizer.apply_render(self._mirror.model, self._object_name())
         return self._mirror
+
+    def _object_name(self) -> str | None:
+        b = self._randomized_object()
+        return None if b is None else self.model.body(b).name
 
     def _renderer_for(self, width: int, height: int):
         from orca.sim.render import CameraRenderer
