@@ -72,7 +72,7 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         self.scene = self.task.scene or f"hand_{self.task.side}"
         #: the hand's collision set (None: the scene's default; the cube task's is the one its plan was tuned on)
         self.collision = collision if collision is not None else self.task.collision
-        self.model = # physics; renders use the full scene (RenderMirror)
+        # physics; renders use the full scene (RenderMirror)
         self.tactile = bool(tactile)
         self.model = load_model(self.scene, visuals=False, collision=self.collision, tactile=self.tactile)
         self.data = mujoco.MjData(self.model)
