@@ -157,7 +157,7 @@ class MockOrcaHand(BaseHand):
 
     def read_state(self, goals_rad: np.ndarray | None = None) -> Any:
         """One read of every motor as :class:`orca.hardware.motors.MotorState` (after writing ``goals_rad``)."""
-        from orca.hardware.motors import MotorState
+        from orca.core.motor_state import MotorState
 
         if goals_rad is not None:
             self._write_positions(np.asarray(goals_rad, dtype=np.float64))
@@ -182,8 +182,10 @@ class MockOrcaHand(BaseHand):
         target[self._ids(motor_ids)] = np.asarray(positions_rad, dtype=np.float64)
         self._write_positions(target)
 
-    def command(self, pose: Any) -> Any:
-        """Command ``pose`` and read the joints back (OrcaJointPositions)."""
+    def command(self, pose: Any, *, overlap: bool = False) -> Any:
+        """Command ``pose`` and read the joints back (OrcaJointPositions).
+
+        ``overlap`` is the real hand's split-phase bus tick; with no bus here it changes nothing."""
         from orca.core.types import OrcaJointPositions
 
         if pose is not None:

@@ -15,7 +15,6 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -25,6 +24,7 @@ from orca.hardware.bus import Bus, SyncResult
 from orca.hardware.protocol import dynamixel as dxlp
 from orca.hardware.protocol import feetech as ftp
 from orca.hardware.control_table import MotorModel
+from orca.core.motor_state import MotorState  # re-exported: the state of one read lives in the core layer
 
 TWO_PI = 2 * math.pi
 WATCHDOG_UNIT_S = 0.020  # Dynamixel Bus_Watchdog unit
@@ -54,22 +54,6 @@ MODES: dict[str, tuple[int, int, int]] = {
 
 class MotorsMissingError(OrcaError):
     """Some motors do not answer."""
-
-
-@dataclass(frozen=True)
-class MotorState:
-    """One read of every motor, chain order.  ``fresh`` says which values came from this read."""
-
-    t: float
-    position: np.ndarray
-    velocity: np.ndarray
-    current_ma: np.ndarray
-    load: np.ndarray
-    temperature_c: np.ndarray
-    voltage_v: np.ndarray
-    error: np.ndarray
-    fresh: np.ndarray
-    age_s: np.ndarray
 
 
 class MotorChain:

@@ -390,7 +390,7 @@ class SimOrcaHand(BaseHand):
     def read_state(self, goals_rad: np.ndarray | None = None) -> Any:
         """One read of every servo (with ``goals_rad``, motor frame = joint angles, written first), as
         :class:`orca.hardware.motors.MotorState`."""
-        from orca.hardware.motors import MotorState
+        from orca.core.motor_state import MotorState
 
         if goals_rad is not None:
             self.write_motor_pos(list(self.model.motor_ids), list(np.asarray(goals_rad, dtype=np.float64)))
@@ -434,8 +434,10 @@ class SimOrcaHand(BaseHand):
             raise OrcaError(f"write_motor_pos needs one finite position (rad) per motor id, got {positions_rad!r}")
         self.mj_data.ctrl[self.index.ctrl[k]] = np.clip(q, self.index.lower[k], self.index.upper[k])
 
-    def command(self, pose: Any) -> Any:
-        """The real-time tick: command ``pose`` (ROM-clamped), advance one control period, read the joints back."""
+    def command(self, pose: Any, *, overlap: bool = False) -> Any:
+        """The real-time tick: command ``pose`` (ROM-clamped), advance one control period, read the joints back.
+
+        ``overlap`` is the real hand's split-phase bus tick; with no bus here it changes nothing."""
         from orca.core.types import OrcaJointPositions
 
         if pose is not None:
