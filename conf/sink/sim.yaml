@@ -7,3 +7,4 @@ camera_width: 224
 camera_height: 224
 camera_rate_hz: 30   # Hz; null = every tick (two 224x224 cameras render at ~40 fps on 2 cores)
 max_catchup_s: 0.1
+episode_clock: false # true: restart the physics clock at each episode reset (episodes depend on their seed alone)

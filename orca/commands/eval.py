@@ -12,8 +12,18 @@ def register(app: typer.Typer) -> None:
 
         policy.path (required), policy.device, policy.dataset_root; eval.episodes (10), eval.episode_s (10),
         eval.seed, eval.video (true), eval.output_dir; any other key=value composes the pipeline (sink=sim, ...).
+        workers=K splits the episodes across K parallel shards (launcher=local|submitit_local|submitit_slurm|ray)
+        and joins their results into one report.
         """
-        from orca.learn.evaluate import run_eval
+        from orca.learn.workers import WorkerSettings
 
-        report, out = run_eval(list(ctx.args), echo=lambda m: typer.echo(m, err=True))
+        workers, overrides = WorkerSettings.split(list(ctx.args))
+        if workers.workers > 1 or workers.launcher != "local":
+            from orca.learn.sharded_eval import eval_sharded
+
+            report, out = eval_sharded(overrides, workers, echo=lambda m: typer.echo(m, err=True))
+        else:
+            from orca.learn.evaluate import run_eval
+
+            report, out = run_eval(overrides, echo=lambda m: typer.echo(m, err=True))
         typer.echo(str(out / "report.json"))

@@ -18,15 +18,23 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Record demonstrations, e.g. `orca record task=cube` (headless expert) or `orca record task=cube
         source=quest retargeter=keyvector`.  Keys: space start, →/s save, ←/r discard & redo, esc/q stop.
-        Killing it never loses a saved episode; running it again appends."""
-        from orca.learn.recording import record as run_record
+        Killing it never loses a saved episode; running it again appends.  workers=K records K shards of the
+        episodes in parallel (launcher=local|submitit_local|submitit_slurm|ray) and merges them into one dataset."""
+        from orca.learn.workers import WorkerSettings
 
-        overrides = list(ctx.args)
+        workers, overrides = WorkerSettings.split(list(ctx.args))
         for key, value in (("num_episodes", episodes), ("episode_time_s", episode_s), ("repo_id", repo_id),
                            ("root", root)):  # fmt: skip
             if value is not None:
                 overrides.append(f"recorder.{key}={value}")
         if push_to_hub:
             overrides.append("recorder.push_to_hub=true")
+        if workers.workers > 1 or workers.launcher != "local":
+            from orca.learn.sharded_record import record_sharded
+
+            typer.echo(str(record_sharded(overrides, workers, echo=lambda m: typer.echo(m, err=True))))
+            return
+        from orca.learn.recording import record as run_record
+
         result = run_record(overrides, status=not quiet)
         typer.echo(str(result.root))

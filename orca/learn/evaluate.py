@@ -109,9 +109,11 @@ def evaluate(
     policy_name: str = "",
     task_name: str = "",
     on_episode: Callable[[EpisodeResult], None] | None = None,
+    first: int = 0,
 ) -> EvalReport:
     """Roll ``policy`` out ``episodes`` times on ``sink`` (started).
 
+    Episode ``i`` (from ``first``: a shard of a larger evaluation starts further on) has the seed ``seed + i``.
     ``metrics(obs)`` gives the task metrics of an observation, ``success`` among them (1 = success);
     ``resetter(seed, t)`` starts an episode (default: the sink's own ``reset_episode``).
     """
@@ -123,7 +125,7 @@ def evaluate(
     rollout = Rollout(sink, policy, task=task, resetter=resetter)
     results: list[EpisodeResult] = []
     started = time.perf_counter()
-    for i in range(episodes):
+    for i in range(first, first + episodes):
         ep_seed = seed + i
         obs = rollout.reset(ep_seed)
         writer = None
@@ -216,6 +218,7 @@ class EvalSettings:
     video: bool = True
     output_dir: str | None = None
     task_text: str | None = None
+    first: int = 0  # index of the first episode (a shard of a sharded evaluation: seeds seed + first, ...)
 
     @classmethod
     def split(cls, overrides: Sequence[str]) -> tuple[EvalSettings, list[str]]:
@@ -228,7 +231,8 @@ class EvalSettings:
             "policy.path": "path", "policy.device": "device", "policy.dataset_root": "dataset_root",
             "policy.task_text": "task_text",
         }  # fmt: skip
-        fields.update({f"eval.{k}": k for k in ("episodes", "episode_s", "seed", "hold_s", "video", "output_dir")})
+        fields.update({f"eval.{k}": k for k in ("episodes", "episode_s", "seed", "hold_s", "video", "output_dir",
+                                                 "first")})  # fmt: skip
         for ov in overrides:
             key, sep, value = ov.partition("=")
             if key.startswith(("policy.", "eval.")):
@@ -251,8 +255,8 @@ class EvalSettings:
             raise ConfigError(
                 "orca eval needs the policy: policy.path=<training output dir or pretrained_model folder>"
             )
-        if s.episodes < 1 or s.episode_s <= 0:
-            raise ConfigError("eval.episodes must be >= 1 and eval.episode_s > 0")
+        if s.episodes < 1 or s.episode_s <= 0 or s.first < 0:
+            raise ConfigError("eval.episodes must be >= 1, eval.episode_s > 0 and eval.first >= 0")
         return s, rest
 
 
@@ -308,7 +312,7 @@ def run_eval(overrides: Sequence[str], *, echo: Callable[[str], None] = print) -
     echo(
         f"evaluating {policy.type} policy {policy.path} on task={task.get('name')} sink={sink.name}: "
         f"{settings.episodes} episodes of up to {settings.episode_s:g} s at {contract.fps} fps, "
-        f"seeds from {settings.seed}"
+        f"seeds from {settings.seed + settings.first}"
     )
     sink.start()
     try:
@@ -317,6 +321,7 @@ def run_eval(overrides: Sequence[str], *, echo: Callable[[str], None] = print) -
             metrics=lambda obs: task_metrics(obs, task), resetter=episode_resetter(sink), hold_s=settings.hold_s,
             video_dir=out if settings.video else None, video_cameras=contract.camera_names or None,
             policy_name=f"{policy.type} {_run_name(policy.path)}", task_name=str(task.get("name", "")),
+            first=settings.first,
             on_episode=lambda e: echo(
                 f"  episode {e.index} (seed {e.seed}): {'success' if e.success else 'failure'} after {e.seconds:.1f} s"
                 + (f", final alignment {e.final['alignment']:+.2f}" if "alignment" in e.final else "")

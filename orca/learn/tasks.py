@@ -114,6 +114,8 @@ class SimTaskEpisodes:
         start = hand.get_joint_targets()
         start_pose = OrcaJointPositions.from_array(start, model=self.sink.ctx.hand, rom="clamp")
         self.sink.last_command = start_pose  # type: ignore[attr-defined]
+        if getattr(getattr(self.sink, "config", None), "episode_clock", False):
+            self.sink.restart_clock()  # type: ignore[attr-defined]
         self.resets += 1
 
     def close(self) -> None:

@@ -136,6 +136,10 @@ class SimOrcaHand(BaseHand):
         self._mj.mj_forward(self.mj_model, self.mj_data)
         self._carry = 0.0
 
+    def reset_timing(self) -> None:
+        """Drop the fraction of a physics step that :meth:`advance` carries over (a restarted clock)."""
+        self._carry = 0.0
+
     def step(self, n: int = 1) -> None:
         """Advance ``n`` control periods (``frame_skip`` physics steps each)."""
         self._require_sim()

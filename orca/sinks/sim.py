@@ -33,6 +33,10 @@ class SimSinkConfig(ComponentConfig):
     camera_height: int = Field(224, ge=16, le=960, description="image height (px)")
     camera_rate_hz: float | None = Field(30.0, gt=0, description="render at most this often (Hz); None = every tick")
     max_catchup_s: float = Field(0.1, gt=0, description="most simulated time one tick may advance (s)")
+    episode_clock: bool = Field(
+        False, description="restart the physics clock at every episode reset, so an episode depends on its seed "
+        "alone, not on the episodes before it in the same run (sharded recording/evaluation turn it on)",
+    )
 
     @field_validator("cameras")
     @classmethod
@@ -114,6 +118,14 @@ class SimSink(HandSink):
                 out.update(self._images)
         out["observation"] = self.observe(t)
         return out
+
+    def restart_clock(self) -> None:
+        """Re-anchor simulated time to pipeline time at the next tick, dropping the sub-step remainder.
+
+        With 2 ms physics steps and 30 fps frames a tick is 16.67 steps, so which ticks get 17 depends on how far
+        the run has gone; after this, it depends only on ticks since the restart (an episode reset)."""
+        self._t0 = None
+        self.hand.reset_timing()
 
     def _advance_to(self, t: float) -> None:
         """Advance physics so that simulated time tracks pipeline time since the first tick."""
