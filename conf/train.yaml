@@ -21,4 +21,6 @@ resume: false            # continue the run in output_dir from its last checkpoi
 wandb: false
 push_to_hub: false
 policy_repo_id: null     # '<hf user>/<model>' when push_to_hub=true
+gpus: 1                  # >1: lerobot's multi-GPU training on this machine (accelerate launch --multi_gpu)
+accelerate_args: []      # more `accelerate launch` options, e.g. ["--mixed_precision=bf16"]
 lerobot_args: []         # passed verbatim to lerobot-train, e.g. ["--optimizer.lr=1e-4"]

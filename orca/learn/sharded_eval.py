@@ -5,6 +5,9 @@ Episode ``i`` of an evaluation always has the seed ``eval.seed + i``, whoever ru
 ``<output_dir>/shards/shard-k``; once all are done their per-episode results are joined in episode order into one
 report (success rate and Wilson interval over all episodes), their videos moved beside it and the plot drawn:
 the report a serial ``orca eval`` of the same seeds writes, save for ``wall_s`` (the sharded run's own time).
+With the simulated sink the shards run with ``sink.episode_clock=true`` (an episode then depends on its seed alone,
+not on the ticks its process ran before it), so the serial run to compare with is the same command with
+``sink.episode_clock=true``.
 """
 
 from __future__ import annotations
@@ -36,10 +39,10 @@ def eval_sharded(
     settings, rest = EvalSettings.split(overrides)
     if settings.first:
         raise OrcaError("eval.first is set by sharded evaluation itself: leave it out with workers>1")
+    keys = [o.lstrip("+~").partition("=")[0] for o in rest]
     if settings.output_dir:
         out = Path(settings.output_dir)
     else:
-        keys = [o.lstrip("+~").partition("=")[0] for o in rest]
         base = [o for o in rest if "." not in o.partition("=")[0] or o.startswith("pipeline.")]
         if "task" not in keys:
             raise OrcaError("orca eval needs a task: add task=<name> (e.g. task=cube)")
@@ -50,13 +53,17 @@ def eval_sharded(
     if sdir.exists():
         shutil.rmtree(sdir)  # an interrupted sharded run: its episodes are cheap to roll out again
     user = [o for o in overrides if o.partition("=")[0] not in _OWN]
+    sink = next((o.partition("=")[2] for o in rest if o.lstrip("+~").partition("=")[0] == "sink"), "sim")
+    if sink == "sim" and "sink.episode_clock" not in keys:
+        echo("defaults: sink.episode_clock=true (each episode depends on its seed alone; the serial equivalent of "
+             "this run is the same command with sink.episode_clock=true and no workers=)")  # fmt: skip
+        user.append("sink.episode_clock=true")
     blocks = split_evenly(settings.episodes, workers.workers)
-    jobs = [
-        Job(f"shard {k} (episodes {a}-{b - 1}, seeds {settings.seed + a}-{settings.seed + b - 1})",
-            orca_argv("eval", *user, f"eval.first={a}", f"eval.episodes={b - a}", f"eval.output_dir={sdir / f'shard-{k:03d}'}"),
-            sdir / "logs" / f"shard-{k:03d}.log")  # fmt: skip
-        for k, (a, b) in enumerate(blocks)
-    ]
+    jobs = []
+    for k, (a, b) in enumerate(blocks):
+        args = [*user, f"eval.first={a}", f"eval.episodes={b - a}", f"eval.output_dir={sdir / f'shard-{k:03d}'}"]
+        name = f"shard {k} (episodes {a}-{b - 1}, seeds {settings.seed + a}-{settings.seed + b - 1})"
+        jobs.append(Job(name, orca_argv("eval", *args), sdir / "logs" / f"shard-{k:03d}.log"))
     echo(f"evaluating {settings.episodes} episode(s) in {len(jobs)} shard(s) on launcher={workers.launcher}")
     started = time.perf_counter()
     results = run_jobs(jobs, workers, echo=echo)

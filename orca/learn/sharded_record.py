@@ -6,6 +6,9 @@ A serial session gives episode ``i`` (counting the episodes already in the datas
 ``<root>.shards/``, so each of its episodes gets exactly the seed the serial session would give it.  When every
 shard is complete, lerobot's own ``aggregate_datasets`` concatenates the existing dataset (if any) and the shards
 in block order into ``<root>``: the same episodes in the same order as a serial recording of the same seeds.
+For a simulated sink the shards run with ``sink.episode_clock=true`` (:func:`episode_clock`), so an episode's
+frames depend on its seed alone; the serial session that gives the same dataset bit for bit is the same command
+with ``sink.episode_clock=true`` (the default serial session also lets earlier episodes shift the physics grid).
 (A redone episode -- ``recorder.discard_failures`` -- gets ``+ 100003 x discards so far in its process``, so
 redos are the one place where a shard's seeds can differ from the serial session's.)
 
@@ -24,6 +27,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import Any
 
 from orca.errors import ConfigError, OrcaError
 from orca.learn.workers import Job, WorkerSettings, orca_argv, run_jobs, split_evenly
@@ -69,6 +73,18 @@ class Plan:
         d = json.loads(path.read_text())
         d["shards"] = [Shard(**s) for s in d["shards"]]
         return cls(**d)
+
+
+def episode_clock(cfg: Any, overrides: Sequence[str], echo: Callable[[str], None]) -> list[str]:
+    """``sink.episode_clock=true`` for a simulated sink unless the user chose: every episode then depends on its seed
+    alone, so which process records it makes no difference (without it an episode's physics also depends on how
+    many ticks the same process ran before it: 30 fps frames are 16.67 physics steps of 2 ms)."""
+    sink = dict(cfg.get("sink") or {})
+    if sink.get("type") != "sim" or any(o.lstrip("+~").startswith("sink.episode_clock=") for o in overrides):
+        return []
+    echo("defaults: sink.episode_clock=true (each episode's physics depends on its seed alone; the serial equivalent "
+         "of this run is the same command with sink.episode_clock=true and no workers=)")  # fmt: skip
+    return ["sink.episode_clock=true"]
 
 
 def shards_dir(root: Path) -> Path:
@@ -136,6 +152,7 @@ def record_sharded(
     for note in notes:
         echo(f"defaults: {note}")
     user = [o for o in overrides if o.lstrip("+~").partition("=")[0] not in _OWN]
+    user += episode_clock(cfg, user, echo)
     jobs: list[Job] = []
     for s in plan.shards:
         done = saved_episodes(s.root(sdir))

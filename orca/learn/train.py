@@ -45,6 +45,8 @@ class TrainSettings:
     policy_repo_id: str | None = None
     episodes: Sequence[int] | None = None
     extra_args: Sequence[str] = ()
+    gpus: int = 1  # > 1: lerobot's multi-GPU training, one process per GPU through `accelerate launch`
+    accelerate_args: Sequence[str] = ()  # more `accelerate launch` options, e.g. ["--mixed_precision=bf16"]
 
     @classmethod
     def from_config(cls, cfg: Any) -> TrainSettings:
@@ -55,6 +57,7 @@ class TrainSettings:
         ds = dict(d.pop("dataset", {}) or {})
         policy = dict(d.pop("policy", {}) or {})
         extra = list(d.pop("lerobot_args", []) or [])
+        accel = list(d.pop("accelerate_args", []) or [])
         known = set(cls.__dataclass_fields__)
         bad = [k for k in d if k not in known]
         if bad:
@@ -70,6 +73,7 @@ class TrainSettings:
         out.episodes = ds.get("episodes")
         out.output_dir = Path(out.output_dir) if out.output_dir else None
         out.extra_args = extra
+        out.accelerate_args = accel
         return out
 
     # --- derived -------------------------------------------------------------------------------------------
@@ -118,6 +122,12 @@ class TrainSettings:
             )
         if self.push_to_hub and not self.policy_repo_id:
             raise ConfigError("push_to_hub=true needs policy_repo_id=<hf user>/<model name>")
+        if self.gpus < 1:
+            raise ConfigError(f"gpus={self.gpus}: needs at least 1 (gpus=4 trains on 4 GPUs of this machine)")
+        if self.gpus > 1 and self.device not in ("auto", "cuda"):
+            raise ConfigError(
+                f"gpus={self.gpus} trains on CUDA GPUs: leave device=auto (or device=cuda), not device={self.device}"
+            )
 
     def _check_resume(self) -> None:
         if self.output_dir is None:
@@ -190,10 +200,27 @@ def _arg(value: Any) -> str:
     return str(value)
 
 
+def launch_argv(settings: TrainSettings, device: str | None = None) -> list[str]:
+    """The ``accelerate launch`` command line of a multi-GPU run (``gpus > 1``): lerobot's documented way,
+    ``accelerate launch --multi_gpu --num_processes=N lerobot-train ...``, with this environment's executables
+    (lerobot's training loop is written against accelerate: each process takes one GPU and its share of a batch)."""
+    if settings.gpus <= 1:
+        raise ConfigError("a single-GPU run needs no launcher: set gpus=2 or more for accelerate's multi-GPU launch")
+    bindir = Path(sys.executable).parent
+    return [
+        str(bindir / "accelerate"), "launch", "--multi_gpu", f"--num_processes={settings.gpus}",
+        *settings.accelerate_args, str(bindir / "lerobot-train"), *settings.lerobot_args(device or "cuda"),
+    ]  # fmt: skip
+
+
 def command_line(settings: TrainSettings, device: str | None = None) -> str:
     """The equivalent shell command, for the log and for running without orca."""
     import shlex
 
+    if settings.gpus > 1:
+        argv = launch_argv(settings, device)
+        bindir = str(Path(sys.executable).parent) + "/"
+        return " ".join(shlex.quote(a.removeprefix(bindir)) for a in argv)
     return "lerobot-train " + " ".join(shlex.quote(a) for a in settings.lerobot_args(device))
 
 
@@ -316,19 +343,38 @@ def train(settings: TrainSettings, *, echo: Any = print) -> TrainResult:
     from orca.learn.policy import quiet_lerobot, resolve_device
 
     quiet_lerobot()
-    device = resolve_device(settings.device)
+    if settings.gpus > 1:
+        _check_gpus(settings.gpus)
+    device = "cuda" if settings.gpus > 1 else resolve_device(settings.device)
     if settings.output_dir is None:
         stamp = time.strftime("%Y-%m-%d/%H-%M-%S")
         settings.output_dir = Path("outputs/train") / f"{stamp}_{settings.policy_type}"
     args = settings.lerobot_args(device)
     cmd = command_line(settings, device)
     echo(f"running: {cmd}")
+    started = time.perf_counter()
+    losses = LossLog(settings.log_freq, start=settings.resume_step())
+    if settings.gpus > 1:
+        _run_launched(launch_argv(settings, device), losses)
+    else:
+        _train_in_process(args, losses)
+    seconds = time.perf_counter() - started
+    ckpt = settings.output_dir / "checkpoints" / "last" / "pretrained_model"
+    if not (ckpt / "config.json").is_file():
+        raise OrcaError(f"training ended without a checkpoint in {ckpt.parent}: see lerobot's log above")
+    picture = losses.write(settings.output_dir, keep_earlier=settings.resume)
+    if picture is not None:
+        echo(f"loss curve: {picture}")
+    echo(f"checkpoint: {ckpt}  (evaluate: orca eval task=cube policy.path={ckpt})")
+    return TrainResult(settings.output_dir, ckpt, settings.steps, seconds, cmd, losses.points)
+
+
+def _train_in_process(args: list[str], losses: LossLog) -> None:
+    """lerobot's ``train()`` in this process, through its own argument parser."""
     from lerobot.scripts import lerobot_train
     from lerobot.utils.import_utils import register_third_party_plugins
 
     register_third_party_plugins()
-    started = time.perf_counter()
-    losses = LossLog(settings.log_freq, start=settings.resume_step())
     root_log = logging.getLogger()
     root_log.addFilter(losses)
     with _argv(args):
@@ -344,12 +390,34 @@ def train(settings: TrainSettings, *, echo: Any = print) -> TrainResult:
             raise OrcaError(f"training could not find {e.filename or e}: check dataset.root / policy.path") from None
         finally:
             root_log.removeFilter(losses)
-    seconds = time.perf_counter() - started
-    ckpt = settings.output_dir / "checkpoints" / "last" / "pretrained_model"
-    if not (ckpt / "config.json").is_file():
-        raise OrcaError(f"training ended without a checkpoint in {ckpt.parent}: see lerobot's log above")
-    picture = losses.write(settings.output_dir, keep_earlier=settings.resume)
-    if picture is not None:
-        echo(f"loss curve: {picture}")
-    echo(f"checkpoint: {ckpt}  (evaluate: orca eval task=cube policy.path={ckpt})")
-    return TrainResult(settings.output_dir, ckpt, settings.steps, seconds, cmd, losses.points)
+
+
+def _check_gpus(gpus: int) -> None:
+    import torch
+
+    have = torch.cuda.device_count() if torch.cuda.is_available() else 0
+    if have < gpus:
+        raise ConfigError(
+            f"gpus={gpus} but this machine has {have} CUDA GPU(s): lower gpus, or take the command that "
+            f"`orca train --dry-run gpus={gpus} ...` prints to a machine that has them"
+        )
+
+
+def _run_launched(argv: list[str], losses: LossLog) -> None:
+    """Run the ``accelerate launch`` command, its output passed through and its loss lines collected."""
+    import subprocess
+
+    try:
+        proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1)
+    except FileNotFoundError as e:
+        raise OrcaError(
+            f"{e.filename}: not found; multi-GPU training needs accelerate and lerobot installed in this environment"
+        ) from None
+    assert proc.stdout is not None
+    for line in proc.stdout:
+        sys.stderr.write(line)
+        losses.feed(line)
+    if proc.wait() != 0:
+        raise OrcaError(
+            f"the multi-GPU training exited with status {proc.returncode}: see accelerate's and lerobot's messages above"
+        )
