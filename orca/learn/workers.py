@@ -119,15 +119,20 @@ def orca_argv(*args: str) -> list[str]:
     return [sys.executable, "-m", "orca.cli", *args]
 
 
-def child_env() -> dict[str, str]:
-    """The environment of a shard: this one, with this checkout importable first."""
+def checkout() -> str:
+    """The folder this orca is imported from (put first on a shard's ``PYTHONPATH``)."""
     import orca
 
-    env = dict(os.environ)
-    here = str(Path(orca.__file__).resolve().parents[1])
+    return str(Path(orca.__file__).resolve().parents[1])
+
+
+def child_env(first: str | None = None, base: Mapping[str, str] | None = None) -> dict[str, str]:
+    """The environment of a shard: ``base`` (default: this process's) with ``first`` importable first."""
+    env = dict(os.environ if base is None else base)
+    first = first or checkout()
     parts = [p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p]
-    if here not in parts:
-        env["PYTHONPATH"] = os.pathsep.join([here, *parts])
+    if first not in parts:
+        env["PYTHONPATH"] = os.pathsep.join([first, *parts])
     return env
 
 
@@ -146,11 +151,13 @@ def run_jobs(
     return runner(list(jobs), settings, echo)
 
 
-def run_logged(argv: list[str], log: str, env: Mapping[str, str] | None = None) -> int:
-    """Run one command with its output appended to ``log``; its exit status (the engines call this)."""
+def run_logged(argv: list[str], log: str, pythonpath: str | None = None) -> int:
+    """Run one command with its output appended to ``log``; its exit status.  The engines call this on the node
+    that runs the shard, so the environment is that node's own (a SLURM job's, a Ray worker's) plus this checkout
+    on ``PYTHONPATH``."""
     with open(log, "ab") as out:
         return subprocess.call(argv, stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                               env=dict(env) if env is not None else None)  # fmt: skip
+                               env=child_env(pythonpath))  # fmt: skip
 
 
 def _run_local(jobs: list[Job], settings: WorkerSettings, echo: Callable[[str], None]) -> list[JobResult]:
@@ -209,10 +216,9 @@ def _run_submitit(jobs: list[Job], settings: WorkerSettings, echo: Callable[[str
         executor.update_parameters(**params)
     except (TypeError, ValueError) as e:
         raise ConfigError(f"launcher options {params}: {e}") from None
-    env = child_env()
     started = time.perf_counter()
     with executor.batch():
-        handles = [executor.submit(run_logged, j.argv, str(j.log), env) for j in jobs]
+        handles = [executor.submit(run_logged, j.argv, str(j.log), checkout()) for j in jobs]
     echo(f"submitted {len(handles)} {cluster} job(s); logs in {folder}")
     results = []
     for j, h in zip(jobs, handles, strict=True):
@@ -242,9 +248,8 @@ def _run_ray(jobs: list[Job], settings: WorkerSettings, echo: Callable[[str], No
         ray.init(**init)
     try:
         task = ray.remote(num_cpus=num_cpus, num_gpus=num_gpus, max_retries=0)(run_logged)
-        env = child_env()
         t0 = time.perf_counter()
-        refs = {task.remote(j.argv, str(j.log), env): j for j in jobs}
+        refs = {task.remote(j.argv, str(j.log), checkout()): j for j in jobs}
         results: dict[str, JobResult] = {}
         pending = list(refs)
         while pending:

@@ -73,6 +73,7 @@ def _frames(root: Path) -> dict[str, np.ndarray]:
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(900)  # five recording processes, three at once: 8 min on a 2-core machine at load ~10
 def test_sharded_recording_equals_the_serial_one_and_a_killed_shard_loses_only_its_unfinished_episode(tmp_path):
     serial_root, root = tmp_path / "serial", tmp_path / "sharded"
     cmd = [sys.executable, "-m", "orca.cli", "record", *TINY, "-n", "3"]

@@ -44,9 +44,12 @@ def _job(tmp_path, name, code):
     return Job(name, [sys.executable, "-c", code], tmp_path / "logs" / f"{name}.log")
 
 
-@pytest.mark.parametrize("launcher", ["local", "submitit_local"])
+@pytest.mark.parametrize(
+    "launcher", ["local", "submitit_local", pytest.param("ray", marks=pytest.mark.slow)]  # a local Ray instance: ~20 s
+)
 def test_a_failing_job_is_reported_and_the_others_finish(tmp_path, launcher):
-    pytest.importorskip("submitit") if launcher != "local" else None
+    if launcher != "local":
+        pytest.importorskip("submitit" if launcher.startswith("submitit") else launcher)
     marker = tmp_path / "late.txt"
     jobs = [
         _job(tmp_path, "bad", "import sys; print('orca: error: shard went wrong'); sys.exit(2)"),
