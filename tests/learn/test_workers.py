@@ -45,7 +45,7 @@ def _job(tmp_path, name, code):
 
 
 @pytest.mark.parametrize(
-    "launcher", ["local", "submitit_local", pytest.param("ray", marks=pytest.mark.slow)]  # a local Ray instance: ~20 s
+    "launcher", ["local", "submitit_local", pytest.param("ray", marks=pytest.mark.slow)]  # starts a local Ray: ~1 min
 )
 def test_a_failing_job_is_reported_and_the_others_finish(tmp_path, launcher):
     if launcher != "local":
