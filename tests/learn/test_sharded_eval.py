@@ -53,7 +53,7 @@ def _comparable(report: dict) -> dict:
 
 
 @pytest.mark.slow
-@pytest.mark.timeout(900)  # three evaluation processes after the session's record + train fixtures
+@pytest.mark.timeout(900)  # with the record + train fixtures: 10 min on a 2-core machine at load ~10
 def test_sharded_eval_writes_the_serial_report(trained, tmp_path):
     args = ["eval", "task=cube", f"policy.path={trained.parent.parent.parent}", "eval.episodes=3", "eval.episode_s=0.5",
             "eval.seed=7"]  # fmt: skip
