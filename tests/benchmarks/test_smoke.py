@@ -22,11 +22,15 @@ SCRIPTS = sorted((REPO / "benchmarks").glob("bench_*.py"))
 #: the ones that take more than ~10 s on 2 cores (lerobot/torch imports, emulator and env processes)
 SLOW = {"bench_cluster.py", "bench_record.py", "bench_retarget.py", "bench_sim.py", "bench_motors.py", "bench_teleop.py", "bench_noisy_bus.py"}
 SMOKE_NOTE = "SMOKE RUN (--smoke)"
+#: smoke runs that start many orca processes (bench_cluster: 7 record/train/eval commands); the rest get 240 s
+TIMEOUT_S = {"bench_cluster.py": 600}
 
 
 def _cases():
     for path in SCRIPTS:
         marks = [pytest.mark.slow] if path.name in SLOW else []
+        if path.name in TIMEOUT_S:
+            marks.append(pytest.mark.timeout(TIMEOUT_S[path.name] + 60))
         yield pytest.param(path, id=path.stem, marks=marks)
 
 
@@ -40,7 +44,7 @@ def test_benchmark_runs_in_smoke_mode(script: Path, tmp_path: Path):
                MPLBACKEND="Agg", TMPDIR=str(tmp_path))  # fmt: skip
     try:
         proc = subprocess.run([sys.executable, str(script), "--smoke"], cwd=tmp_path, env=env, capture_output=True,
-                              text=True, timeout=240, stdin=subprocess.DEVNULL)  # fmt: skip
+                              text=True, timeout=TIMEOUT_S.get(script.name, 240), stdin=subprocess.DEVNULL)  # fmt: skip
     except subprocess.TimeoutExpired as e:
         pytest.fail(f"{script.name} --smoke ran past {e.timeout:.0f} s: its smoke sizes are too big\n{e.stdout or ''}")
     tail = f"\n--- stdout (end) ---\n{proc.stdout[-3000:]}\n--- stderr (end) ---\n{proc.stderr[-3000:]}"
