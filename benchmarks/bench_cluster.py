@@ -44,6 +44,9 @@ def orca(*args: str, timeout: float = 3600) -> tuple[float, subprocess.Completed
     return wall, proc
 
 
+HEADER = f"{'what':<16}{'workers':>8}{'count':>7}{'frames':>8}{'wall s':>9}{'per hour':>10}{'load before/after':>20}"
+
+
 def load() -> str:
     return f"{os.getloadavg()[0]:.1f}" if hasattr(os, "getloadavg") else "?"
 
@@ -62,7 +65,14 @@ def main() -> None:
     size = ["task.camera_width=32", "task.camera_height=32", "recorder.episode_time_s=0.5"] if a.smoke else []
     rec = ["record", "task=cube", *size, "recorder.discard_failures=false", "sink.episode_clock=true", "-q",
            "-n", str(a.episodes)]  # fmt: skip
-    rows = []
+    rows: list[tuple] = []
+    print(HEADER, flush=True)
+
+    def add(row: tuple) -> None:  # printed at once: a long run shows its figures as they come
+        rows.append(row)
+        what, w, n, frames, wall, lb, la = row
+        print(f"{what:<16}{w:>8}{n:>7}{frames:>8}{wall:>9.1f}{3600 * n / wall:>10.0f}{lb + ' / ' + la:>20}", flush=True)
+
     with tempfile.TemporaryDirectory(prefix="bench_cluster_") as tmp:
         tmp_p = Path(tmp)
         roots = {}
@@ -72,7 +82,7 @@ def main() -> None:
             wall, _ = orca(*rec, *(["workers=2"] if workers == 2 else []), "--root", str(root))
             info = json.loads((root / "meta" / "info.json").read_text())
             roots[workers] = root
-            rows.append(("demonstrations", workers, info["total_episodes"], info["total_frames"], wall, before, load()))
+            add(("demonstrations", workers, info["total_episodes"], info["total_frames"], wall, before, load()))
         same = _same_dataset(roots[1], roots[2])
         # a small policy on those demonstrations (what it has learnt does not matter to the cost of a rollout)
         out = tmp_p / "train"
@@ -90,11 +100,8 @@ def main() -> None:
             rep = json.loads((d / "report.json").read_text())
             reports[workers] = rep
             frames = sum(e["steps"] for e in rep["per_episode"])
-            rows.append(("eval rollouts", workers, rep["episodes"], frames, wall, before, load()))
+            add(("eval rollouts", workers, rep["episodes"], frames, wall, before, load()))
         same_eval = _strip(reports[1]) == _strip(reports[2])
-    print(f"{'what':<16}{'workers':>8}{'count':>7}{'frames':>8}{'wall s':>9}{'per hour':>10}{'load before/after':>20}")
-    for what, w, n, frames, wall, lb, la in rows:
-        print(f"{what:<16}{w:>8}{n:>7}{frames:>8}{wall:>9.1f}{3600 * n / wall:>10.0f}{lb + ' / ' + la:>20}")
     for what in ("demonstrations", "eval rollouts"):
         one, two = (r[4] for r in rows if r[0] == what)
         print(f"{what}: 2 workers take {two / one:.2f} x the wall time of 1 ({one / two:.2f} x the rate)")
