@@ -121,9 +121,8 @@ def orca_argv(*args: str) -> list[str]:
 
 def checkout() -> str:
     """The folder this orca is imported from (put first on a shard's ``PYTHONPATH``)."""
-    import orca
-
-    return str(Path(orca.__file__).resolve().parents[1])
+    # this file is orca/learn/workers.py: the checkout is two folders up (no import of the orca facade)
+    return str(Path(__file__).resolve().parents[2])
 
 
 def child_env(first: str | None = None, base: Mapping[str, str] | None = None) -> dict[str, str]:
