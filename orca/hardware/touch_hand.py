@@ -355,12 +355,12 @@ class OrcaHandTouch(OrcaHand):
     def _write_positions(self, q: np.ndarray) -> None:
         super()._write_positions(self._trimmed(np.asarray(q, dtype=np.float64)))
 
-    def command(self, pose: Any) -> Any:
+    def command(self, pose: Any, *, overlap: bool = False) -> Any:
         """The control tick with the loop: the target is trimmed by the encoder error before it goes out; the
-        returned measurement is the encoders' where they read."""
+        returned measurement is the encoders' where they read.  ``overlap``: OrcaHand's split-phase bus tick."""
         if pose is not None and self.loop_active:
             pose = self._trimmed(self._target_array(pose))
-        measured = super().command(pose)
+        measured = super().command(pose, overlap=overlap)
         enc = self._encoder_angles()
         if enc is None:
             return measured

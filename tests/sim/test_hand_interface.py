@@ -10,6 +10,7 @@ import pytest
 
 from orca.hands.mock import MockOrcaHand
 from orca.hardware.hand import OrcaHand
+from orca.hardware.touch_hand import OrcaHandTouch
 from orca.sim.hand import SimOrcaHand
 
 
@@ -29,7 +30,7 @@ def _params(sig: inspect.Signature) -> list[tuple[str, object, object]]:
     return [(p.name, p.kind, p.default) for p in sig.parameters.values()]
 
 
-@pytest.mark.parametrize("other", [SimOrcaHand, MockOrcaHand])
+@pytest.mark.parametrize("other", [SimOrcaHand, MockOrcaHand, OrcaHandTouch])
 def test_every_public_method_of_orcahand_exists_with_the_same_signature(other):
     real, theirs = _public(OrcaHand), _public(other)
     missing = sorted(set(real) - set(theirs))
