@@ -197,7 +197,7 @@ class DLSIK:
         mj, cfg = self._mj, self.config
         z = cfg.nullspace_gain * (self.rest - q) if cfg.nullspace_gain > 0 else None
         active = None
-        dq = np.zeros(self.dof)
+        dq: np.ndarray = np.zeros(self.dof)
         m = j.shape[0]
         chol, sol = self._chol[m], self._sol[m]
         for _ in range(3):

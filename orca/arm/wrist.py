@@ -53,7 +53,7 @@ class WristControlConfig(BaseModel):
 
     @field_validator("workspace_max")
     @classmethod
-    def _box(cls, v, info):  # type: ignore[no-untyped-def]
+    def _box(cls, v, info):
         lo = info.data.get("workspace_min")
         if v is not None and lo is not None and not all(h > low for h, low in zip(v, lo, strict=True)):
             raise ValueError(f"workspace_max {v} must exceed workspace_min {lo} on every axis")

@@ -8,6 +8,7 @@ names for their joints, and the keypoint/site names below for palm, fingertip an
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from typing import Final, Literal
 
 Side = Literal["right", "left"]
@@ -38,9 +39,9 @@ TIP_SITES: Final[dict[str, str]] = {finger: f"{finger}_tip" for finger in FINGER
 JOINT_SITES: Final[dict[str, str]] = {joint: f"{joint}_site" for joint in JOINT_NAMES}
 
 
-def unknown_joints(names: object) -> list[str]:
+def unknown_joints(names: Iterable[str]) -> list[str]:
     """Names in ``names`` that are not canonical joints (order kept)."""
-    return [n for n in names if n not in JOINT_INDEX]  # type: ignore[union-attr]
+    return [n for n in names if n not in JOINT_INDEX]
 
 
 def unknown_joint_message(bad: list[str]) -> str:

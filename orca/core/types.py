@@ -218,7 +218,7 @@ def _model(model: object | None):  # -> HandModel, kept loose to avoid import cy
 
 def _limits(model: object | None) -> tuple[np.ndarray, np.ndarray]:
     m = _model(model)
-    return m.lower, m.upper  # type: ignore[attr-defined]
+    return m.lower, m.upper
 
 
 # MediaPipe / OpenPose 21-landmark order.

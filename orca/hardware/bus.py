@@ -138,6 +138,27 @@ class Bus(abc.ABC):
     def _sync_read_packet(self, ids: Sequence[int], address: int, length: int) -> bytes:
         """The SYNC_READ instruction for ``ids``."""
 
+    # --- per-family transactions (the motor layer calls these on any bus) ------------------------------
+    @abc.abstractmethod
+    def read(self, motor_id: int, address: int, length: int) -> bytes | None:
+        """READ ``length`` bytes at ``address``; None when the motor did not answer."""
+
+    @abc.abstractmethod
+    def write(self, motor_id: int, address: int, data: bytes, *, ack: bool = True) -> bool:
+        """WRITE ``data`` at ``address``; False when (with ``ack``) the motor did not answer."""
+
+    @abc.abstractmethod
+    def fast_sync_read(self, ids: Sequence[int], address: int, length: int, *, prefix: bytes = b"") -> SyncResult:
+        """The family's fastest group read of one register block (SYNC_READ where it has nothing faster)."""
+
+    @abc.abstractmethod
+    def sync_write(self, address: int, length: int, data: Mapping[int, bytes]) -> None:
+        """SYNC_WRITE the same register on many motors (no reply)."""
+
+    @abc.abstractmethod
+    def reboot(self, motor_id: int) -> bool:
+        """REBOOT one motor; False where it did not answer or the family has no reboot."""
+
     # --- shared transactions ---------------------------------------------------------------------------
     def _unicast(self, motor_id: int, inst: int, params: bytes, reply_params: int) -> tuple[int, bytes] | None:
         """One instruction to one motor and its status packet, retried; None when it never answered."""
@@ -516,7 +537,7 @@ class FeetechBus(Bus):
 
 def make_bus(family: str, port: str, baudrate: int, **kw: object) -> Bus:
     if family == "dynamixel":
-        return DynamixelBus(port, baudrate, **kw)  # type: ignore[arg-type]
+        return DynamixelBus(port, baudrate, **kw)
     if family == "feetech":
         return FeetechBus(port, baudrate, **kw)  # type: ignore[arg-type]
     raise ValueError(f"unknown motor family '{family}': use dynamixel or feetech")

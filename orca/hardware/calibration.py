@@ -98,11 +98,11 @@ def _recentre_feetech(hand, motor_id: int, data: CalibrationData) -> None:  # no
     chain.write_register("Lock", 0, [motor_id])
     chain.write_register("Homing_Offset", new, [motor_id])
     chain.write_register("Lock", 1, [motor_id])
-    lim.lower -= applied * step  # type: ignore[operator]
-    lim.upper -= applied * step  # type: ignore[operator]
+    lim.lower -= applied * step
+    lim.upper -= applied * step
     lim.homing_offset = new
     chain.reset_frame(motor_id)
-    chain.set_window(motor_id, lim.lower - 0.2, lim.upper + 0.2)  # type: ignore[operator]
+    chain.set_window(motor_id, lim.lower - 0.2, lim.upper + 0.2)
     chain.read_state([motor_id])
 
 

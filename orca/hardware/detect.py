@@ -9,7 +9,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 from orca.errors import OrcaError
@@ -116,7 +116,7 @@ def probe_bus(
     port: str,
     ids: Sequence[int],
     families: Sequence[str] = ("dynamixel", "feetech"),
-    bauds: dict[str, Sequence[int]] | None = None,
+    bauds: Mapping[str, Sequence[int]] | None = None,
 ) -> BusFound:
     """Ping ``ids[0]`` and ``ids[-1]`` at each (family, baud) until one answers."""
     from orca.hardware.bus import make_bus
@@ -133,7 +133,7 @@ def probe_bus(
                 tried.append(f"{family}@{baud}")
                 found = {}
                 for i in sample:
-                    r = bus.ping(i, retries=1)  # type: ignore[attr-defined]
+                    r = bus.ping(i, retries=1)
                     if r is not None:
                         found[i] = r
                 if found:

@@ -65,7 +65,7 @@ def _error_names(family: str, bits: int) -> str:
         names = {ct.DXL_HW_VOLTAGE: "input voltage", ct.DXL_HW_OVERHEAT: "overheating", ct.DXL_HW_ENCODER: "encoder",
                  ct.DXL_HW_SHOCK: "electrical shock", ct.DXL_HW_OVERLOAD: "overload"}  # fmt: skip
     else:
-        from orca.hardware.protocol.feetech import ERROR_NAMES as names  # type: ignore[assignment]
+        from orca.hardware.protocol.feetech import ERROR_NAMES as names
     return ", ".join(n for b, n in names.items() if bits & b) or f"0x{bits:02x}"
 
 
@@ -128,7 +128,7 @@ def diagnose(
         expected = dict(zip(model.motor_ids, JOINT_NAMES, strict=True))
         answering: dict[int, tuple[int, int]] = {}
         for i in sorted(set(scan_ids) | set(expected)):
-            r = bus.ping(i, retries=0 if i not in expected else 1)  # type: ignore[attr-defined]
+            r = bus.ping(i, retries=0 if i not in expected else 1)
             if r is not None:
                 answering[i] = r
         missing = [i for i in expected if i not in answering]

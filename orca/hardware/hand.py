@@ -137,7 +137,7 @@ class OrcaHand(BaseHand):
         self.on_event: Callable[[str], None] | None = None
         self.commands_held = 0
         self._mode = self.model.control_mode
-        self._effort_ma = np.full(len(JOINT_NAMES), float(self.model.max_current_ma))
+        self._effort_ma: np.ndarray = np.full(len(JOINT_NAMES), float(self.model.max_current_ma))
         self._last_state_t = 0.0
         self._lost = False
         self._bus_stats: dict[str, int] = {}
@@ -167,8 +167,8 @@ class OrcaHand(BaseHand):
         from orca.core.hand_model import load_hand_model
         from orca.hardware.detect import BAUD_CANDIDATES, probe_bus
 
-        fams = [self.model.family] + ([f for f in ("dynamixel", "feetech") if f != self.model.family]
-                                      if self._detect_family else [])  # fmt: skip
+        fams: list[str] = [self.model.family] + ([f for f in ("dynamixel", "feetech") if f != self.model.family]
+                                                 if self._detect_family else [])  # fmt: skip
         bauds = {f: (tuple(dict.fromkeys([self.baudrate, *BAUD_CANDIDATES[f]])) if self._detect_baud else (self.baudrate,))
                  for f in fams}  # fmt: skip
         found = probe_bus(port, self.motor_ids, fams, bauds)
@@ -612,7 +612,7 @@ class OrcaHand(BaseHand):
             return
         chain.write_goal_positions(target, mask)
 
-    def init_joints(self, move_to_neutral: bool = True, force_calibrate: bool = False) -> None:  # type: ignore[override]
+    def init_joints(self, move_to_neutral: bool = True, force_calibrate: bool = False) -> None:
         """Connect, calibrate if needed (or forced), torque on, then a clamped neutral move in the set mode."""
         self.connect()
         if force_calibrate or not self.is_calibrated():

@@ -12,6 +12,7 @@ import os
 import select
 import time
 from pathlib import Path
+from typing import Any
 
 from orca.errors import OrcaError
 
@@ -41,7 +42,7 @@ class SerialLink:
         self.port = port
         self.baudrate = int(baudrate)
         self.exclusive = exclusive
-        self._ser = None
+        self._ser: Any = None  # a serial.Serial once open (pyserial ships no types)
         self._fd: int | None = None
         self.bytes_tx = 0
         self.bytes_rx = 0

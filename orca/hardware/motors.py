@@ -127,12 +127,12 @@ class MotorChain:
 
     # --- discovery -------------------------------------------------------------------------------------
     def ping_all(self, retries: int = 1) -> dict[int, tuple[int, int] | None]:
-        return {i: self.bus.ping(i, retries=retries) for i in self.ids}  # type: ignore[attr-defined]
+        return {i: self.bus.ping(i, retries=retries) for i in self.ids}
 
     def check(self, retries: int = 1) -> list[str]:
         """Problems with the chain: missing motors, unexpected models (empty when all is well)."""
         ends = [self.ids[0], self.ids[-1]]
-        if all(self.bus.ping(i, retries=retries) is None for i in ends):  # type: ignore[attr-defined]
+        if all(self.bus.ping(i, retries=retries) is None for i in ends):
             return [f"no motor answers (pinged ids {ends[0]} and {ends[1]}): check the power and the baud rate"]
         found = self.ping_all(retries)
         problems = []
@@ -578,7 +578,8 @@ class MotorChain:
     def set_effort_limit(self, current_ma: float | Sequence[float], ids: Sequence[int] | None = None) -> list[int]:
         """Cap each motor's effort at ``current_ma``: Goal_Current (XC330), Goal_Torque (HLS), Goal_PWM (XC430)."""
         ids = self.ids if ids is None else list(ids)
-        vals = [float(current_ma)] * len(ids) if np.isscalar(current_ma) else [float(c) for c in current_ma]  # type: ignore[arg-type]
+        arr = np.asarray(current_ma, dtype=float)
+        vals = [float(arr)] * len(ids) if arr.ndim == 0 else [float(c) for c in arr]
         by_name: dict[str, dict[int, int]] = {}
         for i, ma in zip(ids, vals, strict=True):
             k = self.index[i]
@@ -604,7 +605,7 @@ class MotorChain:
         time.sleep(0.05)
         deadline = time.perf_counter() + timeout_s
         while time.perf_counter() < deadline:
-            if self.bus.ping(motor_id, retries=0) is not None:  # type: ignore[attr-defined]
+            if self.bus.ping(motor_id, retries=0) is not None:
                 return True  # the motor re-based its frame; the next read's unwrap absorbs the jump
             time.sleep(0.02)
         return False

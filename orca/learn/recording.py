@@ -178,7 +178,7 @@ def record(
         if node is not sink and node is not recorder and callable(getattr(node, "reset_episode", None)):
             resets.append(lambda seed, t, node=node: reset_component(node, seed, t) and None)
         if hasattr(node, "state_provider") and sink is not None:  # a demonstrator that reads privileged state
-            node.state_provider = privileged_state_of(sink)  # type: ignore[attr-defined]
+            node.state_provider = privileged_state_of(sink)
     recorder.on_reset = (lambda seed, t: [r(seed, t) for r in resets] and None) if resets else None
     recorder.success_fn = success_fn(pipeline.context.task)
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -38,8 +39,8 @@ class VideoWriter:
         self.path = Path(path)
         self.fps = int(fps)
         self.crf = crf
-        self._container = None
-        self._stream = None
+        self._container: Any = None  # av's OutputContainer and video stream, opened on the first frame
+        self._stream: Any = None
         self.frames = 0
 
     def add(self, frame: np.ndarray) -> None:

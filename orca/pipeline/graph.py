@@ -79,8 +79,8 @@ def build_graph(
     wiring = dict(wiring or {})
     for dst_spec, src_spec in wiring.items():
         for spec in (dst_spec, src_spec):
-            node, _, port = spec.partition(".")
-            if node not in nodes or not port:
+            node, _, port_name = spec.partition(".")
+            if node not in nodes or not port_name:
                 raise GraphError(
                     f"pipeline.wiring entry '{dst_spec}: {src_spec}' names '{spec}', which is not a node.port; "
                     f"nodes are {', '.join(nodes)}"

@@ -48,7 +48,7 @@ def register(kind: Kind | str, name: str) -> Callable[[C], C]:
         cls.name = name  # type: ignore[attr-defined]
         if k is not Kind.ENV:
             cls.kind = k  # type: ignore[attr-defined]
-        _REGISTRY[k][name] = cls  # type: ignore[assignment]
+        _REGISTRY[k][name] = cls
         return cls
 
     return deco

@@ -18,6 +18,7 @@ import select
 import sys
 import threading
 from collections.abc import Callable
+from typing import Any
 
 KEY_HELP = "space: start  →/s: save episode  ←/r: discard & redo  esc/q: stop"
 
@@ -84,7 +85,7 @@ class KeyboardEvents:
         self.on_event = on_event
         self._thread: threading.Thread | None = None
         self._stop = threading.Event()
-        self._saved_attrs = None
+        self._saved_attrs: list[Any] | None = None  # termios.tcgetattr's list, restored on stop
 
     @property
     def available(self) -> bool:

@@ -15,7 +15,7 @@ from orca.paths import models_dir
 def _side(side: str) -> Side:
     if side not in SIDES:
         raise OrcaError(f"hand side must be 'right' or 'left', not {side!r}")
-    return side  # type: ignore[return-value]
+    return side
 
 
 def _existing(path: Path) -> Path:

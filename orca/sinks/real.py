@@ -150,7 +150,7 @@ class RealSink(HandSink):
         out = super().stats()
         hand = getattr(self, "hand", None)
         if hand is not None:
-            out.update(hand.stats())  # type: ignore[attr-defined]
+            out.update(hand.stats())
         wd = getattr(self, "watchdog", None)
         if wd is not None:
             out["watchdog_trips"] = float(wd.trips)

@@ -117,7 +117,7 @@ def frame_from_proto(msg, *, source_time: float, receive_time: float, source: st
         wrist = Pose(position=[w.px, w.py, w.pz], quaternion=[w.qw, w.qx, w.qy, w.qz], frame=w.frame or "operator")
     return HandFrame(
         landmarks=lm.reshape(21, 3),
-        handedness=msg.handedness,  # type: ignore[arg-type]
+        handedness=msg.handedness,
         source_time=source_time,
         receive_time=receive_time,
         wrist_pose=wrist,

@@ -164,7 +164,8 @@ class QuestServer:
         site = web.TCPSite(runner, self.host, self.port, reuse_address=True, ssl_context=self._ssl())
         try:
             await site.start()
-            sock = site._server.sockets[0] if site._server and site._server.sockets else None  # type: ignore[union-attr]
+            server = site._server  # aiohttp types it as AbstractServer; on a TCPSite it is an asyncio.Server
+            sock = server.sockets[0] if isinstance(server, asyncio.Server) and server.sockets else None
             if sock is not None:
                 self.port = int(sock.getsockname()[1])  # port 0 → the one the OS picked
             self._ready.set()

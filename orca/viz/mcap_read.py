@@ -39,7 +39,7 @@ def iter_decoded(path: str | Path) -> Iterator[tuple[str, str, int, Any]]:
     classes: dict[int, Any] = {}
     with open(path, "rb") as f:
         for schema, channel, message in make_reader(f).iter_messages(log_time_order=True):
-            if channel.message_encoding == "protobuf":
+            if channel.message_encoding == "protobuf" and schema is not None:  # MCAP requires a schema for it
                 cls = classes.get(schema.id)
                 if cls is None:
                     cls = classes[schema.id] = protobuf_class(schema.name, bytes(schema.data))

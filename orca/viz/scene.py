@@ -160,7 +160,7 @@ class HandScene:
         t = self._moving_transforms(q)
         quats = Rotation.from_matrix(t[:, :3, :3]).as_quat()  # x, y, z, w
         return [Frame(prefix + j.parent, prefix + j.child, tuple(t[i, :3, 3].tolist()), tuple(quats[i].tolist()))
-                for i, j in enumerate(self._moving)]  # type: ignore[arg-type]  # fmt: skip
+                for i, j in enumerate(self._moving)]  # fmt: skip
 
     def _poses(self, q: np.ndarray) -> np.ndarray:
         moving = self._moving_transforms(q)

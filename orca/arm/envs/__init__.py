@@ -9,10 +9,14 @@ Entry points are strings: registering imports neither MuJoCo nor the task module
 from __future__ import annotations
 
 from functools import cache
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from orca.sim.tasks import TaskSpec
 
 
 @cache
-def arm_tasks() -> dict[str, object]:
+def arm_tasks() -> dict[str, TaskSpec]:
     """``env_id`` → task spec, for every ``conf/task`` file whose env lives in ``orca.arm.envs``."""
     from orca.paths import conf_dir
     from orca.sim.tasks import load_task

@@ -34,11 +34,11 @@ RENDER_MODES = (["human"] if has_display() else []) + ["rgb_array"]
 class ArmTaskEnv(gym.Env):
     """Base of the arm-platform tasks."""
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": RENDER_MODES, "render_fps": 50}
+    metadata: dict[str, Any] = {"render_modes": RENDER_MODES, "render_fps": 50}  # render_fps set per instance
     #: platform name (orca.arm.platforms)
     platform_name: ClassVar[str] = "panda_right"
     #: instruction text (datasets and language-conditioned policies)
-    task_text: ClassVar[str] = ""
+    task_text: str = ""
     default_camera: ClassVar[str] = "front"
     default_episode_steps: ClassVar[int] = 400
 
@@ -95,7 +95,7 @@ class ArmTaskEnv(gym.Env):
             order += [*a.actuators, *a.hand_actuators]
         self._act = np.array(order, dtype=np.intp)
         rng = self.model.actuator_ctrlrange[self._act]
-        self.action_space = spaces.Box(rng[:, 0].astype(np.float32), rng[:, 1].astype(np.float32), dtype=np.float32)
+        self.action_space: spaces.Box = spaces.Box(rng[:, 0].astype(np.float32), rng[:, 1].astype(np.float32), dtype=np.float32)
         self._qadr = np.concatenate([np.concatenate([self.robot.arm(s).qadr, self.robot.arm(s).hand_qadr])
                                      for s in self.platform.sides])
         self._dadr = np.concatenate([np.concatenate([self.robot.arm(s).dadr, self.robot.arm(s).hand_dadr])
@@ -149,7 +149,7 @@ class ArmTaskEnv(gym.Env):
         return self._observe(), {**info, "is_success": success}
 
     def step(self, action: np.ndarray):  # noqa: ANN201
-        a = np.asarray(action, dtype=np.float64).reshape(-1)
+        a: np.ndarray = np.asarray(action, dtype=np.float64).reshape(-1)
         if a.shape != self.action_space.shape:
             raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
         if not np.all(np.isfinite(a)):

@@ -8,6 +8,7 @@ is on (Dynamixel access error 7).
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -135,12 +136,12 @@ class DynamixelLogic(_Logic):
         elif inst == dxl.REBOOT:
             if self._may_reply(m, inst):
                 out.replies.append(self._status(m, 0))
-            out.after.append(lambda m=m: self.on_reboot(m))
+            out.after.append(functools.partial(self.on_reboot, m))
         elif inst == dxl.FACTORY_RESET:
             option = p[0] if p else 0xFF
             if self._may_reply(m, inst):
                 out.replies.append(self._status(m, 0))
-            out.after.append(lambda m=m, o=option: m.factory_reset(o))
+            out.after.append(functools.partial(m.factory_reset, option))
         elif inst == dxl.CLEAR:
             ok = len(p) == 5 and p[0] == 0x01 and bytes(p[1:]) == b"\x44\x58\x4c\x22"
             if ok and not m.torque:
@@ -196,7 +197,7 @@ class DynamixelLogic(_Logic):
                 self._write(m, _u16(p, 0), bytes(p[2:]), out)
         elif inst == dxl.REBOOT:
             for m in self._each():
-                out.after.append(lambda m=m: self.on_reboot(m))
+                out.after.append(functools.partial(self.on_reboot, m))
 
     def _sync_read(self, items: list[tuple[int, int, int]], out: Outcome, *, fast: bool) -> None:
         if not fast:
@@ -274,9 +275,9 @@ class FeetechLogic(_Logic):
         elif inst == ft.RESET:
             if level >= 1:
                 out.replies.append(self._status(m))
-            out.after.append(lambda m=m: m.factory_reset(0x02))
+            out.after.append(functools.partial(m.factory_reset, 0x02))
         elif inst == ft.REBOOT:
-            out.after.append(lambda m=m: self.on_reboot(m))  # no status packet: the servo just restarts
+            out.after.append(functools.partial(self.on_reboot, m))  # no status packet: the servo just restarts
         elif inst == ft.OFSCAL and len(p) == 2:
             m.offset_calibrate(_u16(p, 0))
             if level >= 1:
@@ -313,4 +314,4 @@ class FeetechLogic(_Logic):
                 self._action(m, out)
         elif inst == ft.REBOOT:
             for m in self._each():
-                out.after.append(lambda m=m: self.on_reboot(m))
+                out.after.append(functools.partial(self.on_reboot, m))

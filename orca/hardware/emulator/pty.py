@@ -118,7 +118,7 @@ class Emulator:
         time_scale: float = 1.0,
         precise_timing: bool = False,
         seed: int = 0,
-        physics: dict[str, float] | None = None,
+        physics: dict[str, Any] | None = None,
         reboot_s: float = 0.3,
     ) -> None:
         if family not in ("dynamixel", "feetech"):

@@ -21,7 +21,7 @@ from orca.sim.tasks import TaskSpec, load_task
 class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
     """Base env: the hand in a task scene.  Observation: hand qpos (17) + hand qvel (17)."""
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["human", "rgb_array"], "render_fps": 30}
+    metadata: dict[str, Any] = {"render_modes": ["human", "rgb_array"], "render_fps": 30}  # render_fps: the task's
     #: the ``conf/task`` entry this class runs (overridable with ``task=``)
     default_task: ClassVar[str] = "hand"
     #: reset options this env understands (others raise)
@@ -109,7 +109,7 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
 
     def _hand_start(self, options: dict[str, Any]) -> np.ndarray:
         if options.get("hand_qpos") is not None:
-            q = np.asarray(options["hand_qpos"], dtype=np.float64).reshape(-1)
+            q: np.ndarray = np.asarray(options["hand_qpos"], dtype=np.float64).reshape(-1)
             if q.shape != self._lo.shape or not np.all(np.isfinite(q)):
                 raise OrcaError(f"reset option hand_qpos needs {len(self._lo)} finite joint angles (rad, canonical order)")
         else:

@@ -133,7 +133,7 @@ class OrcaHandRightCubeOrientation(OrcaSimEnv):
             jitter = float(options.get("cube_xy_jitter_m", spec.cube_xy_jitter_m))
             pos = self._cube_rest + np.array([*g.uniform(-jitter, jitter, 2), 0.0])
         if options.get("cube_quat") is not None:
-            quat = np.asarray(options["cube_quat"], dtype=np.float64).reshape(4)
+            quat: np.ndarray = np.asarray(options["cube_quat"], dtype=np.float64).reshape(4)
             n = float(np.linalg.norm(quat))
             if not 0.5 < n < 1.5:
                 raise OrcaError("reset option cube_quat must be a unit quaternion (w, x, y, z)")
