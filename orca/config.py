@@ -10,7 +10,7 @@ from __future__ import annotations
 import difflib
 import re
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import Any, cast
 
 from orca.errors import ConfigError
 
@@ -149,7 +149,7 @@ def to_dict(node: Any) -> dict[str, Any]:
     if isinstance(node, DictConfig):
         out = OmegaConf.to_container(node, resolve=True)
         assert isinstance(out, dict)
-        return out
+        return cast(dict[str, Any], out)  # a config node's keys are names
     if isinstance(node, Mapping):
         return dict(node)
     raise ConfigError(f"expected a mapping, got {type(node).__name__}")

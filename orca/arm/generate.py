@@ -487,8 +487,8 @@ def _append_hand_urdf(
     """Copy the hand URDF's links and joints in under ``<side>_hand/``, meshes re-pointed relative to ``out_dir``."""
     hand = ET.parse(path).getroot()
     prefix = mount.hand_prefix + "/"
-    links = {el.get("name") for el in hand.findall("link")}
-    children = {el.find("child").get("link") for el in hand.findall("joint")}  # type: ignore[union-attr]
+    links = {el.attrib["name"] for el in hand.findall("link")}
+    children = {c.attrib["link"] for el in hand.findall("joint") if (c := el.find("child")) is not None}
     roots = sorted(links - children)
     if len(roots) != 1:
         raise RuntimeError(f"{path}: expected one root link, found {roots}")

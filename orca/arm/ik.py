@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict, Field
 
 
@@ -72,7 +73,7 @@ class DLSIK:
         site: str,
         joints: Sequence[str],
         config: IKConfig | None = None,
-        rest: Sequence[float] | None = None,
+        rest: npt.ArrayLike | None = None,
     ) -> None:
         import mujoco
 

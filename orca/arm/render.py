@@ -37,8 +37,9 @@ def render_task(env_id: str, width: int = 800, height: int = 600, seed: int = 0)
     env = gym.make(env_id, render_mode="rgb_array", width=width, height=height)
     try:
         env.reset(seed=seed)
+        home_action = env.unwrapped.home_action  # type: ignore[attr-defined]  # an ArmTaskEnv (orca.arm's ids)
         for _ in range(10):
-            env.step(env.unwrapped.home_action())
+            env.step(home_action())
         return np.asarray(env.render()).copy()
     finally:
         env.close()

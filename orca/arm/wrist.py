@@ -19,10 +19,10 @@ scaled so no joint exceeds ``speed_fraction`` of its published speed limit.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from orca.arm.ik import DLSIK, IKConfig
@@ -95,10 +95,10 @@ class WristController:
     def __init__(
         self,
         ik: DLSIK,
-        home: Sequence[float],
-        velocity_limits: Sequence[float],
+        home: npt.ArrayLike,
+        velocity_limits: npt.ArrayLike,
         config: WristControlConfig | None = None,
-        shoulder: Sequence[float] | None = None,
+        shoulder: npt.ArrayLike | None = None,
     ) -> None:
         self.ik = ik
         self.config = config or WristControlConfig()
@@ -117,7 +117,7 @@ class WristController:
         self.last_ik_error = 0.0
 
     # --- operator controls ------------------------------------------------------------------------------
-    def reset(self, q: Sequence[float] | None = None) -> None:
+    def reset(self, q: npt.ArrayLike | None = None) -> None:
         """Start over from ``q`` (default: home): no anchor, clutch engaged."""
         self.q_cmd = np.clip(np.asarray(q if q is not None else self.home, dtype=np.float64),
                              self.ik.lower, self.ik.upper)

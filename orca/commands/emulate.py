@@ -49,8 +49,8 @@ def register(app: typer.Typer) -> None:
             time_scale=time_scale, precise_timing=precise,
         )  # fmt: skip
         emu.drop_rate, emu.corrupt_rate = drop, corrupt
-        for i, celsius in hot.items():
-            emu.set_temperature(i, celsius)
+        for i, temp_c in hot.items():
+            emu.set_temperature(i, temp_c)
         for i in overload:
             emu.inject_overload(i)
         with emu:

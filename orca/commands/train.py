@@ -40,7 +40,7 @@ def _check_keys(overrides: list[str]) -> None:
     from orca.errors import ConfigError
     from orca.paths import conf_dir
 
-    known = [k for k in OmegaConf.load(conf_dir() / "train.yaml") if k != "defaults"] + ["policy"]
+    known = [str(k) for k in OmegaConf.load(conf_dir() / "train.yaml") if k != "defaults"] + ["policy"]
     for ov in overrides:
         key = ov.lstrip("+~").partition("=")[0].split(".")[0]
         if key and key not in known:

@@ -167,8 +167,9 @@ class OrcaHand(BaseHand):
         from orca.core.hand_model import load_hand_model
         from orca.hardware.detect import BAUD_CANDIDATES, probe_bus
 
-        fams: list[str] = [self.model.family] + ([f for f in ("dynamixel", "feetech") if f != self.model.family]
-                                                 if self._detect_family else [])  # fmt: skip
+        fams: list[str] = [self.model.family]
+        if self._detect_family:
+            fams += [f for f in ("dynamixel", "feetech") if f != self.model.family]
         bauds = {f: (tuple(dict.fromkeys([self.baudrate, *BAUD_CANDIDATES[f]])) if self._detect_baud else (self.baudrate,))
                  for f in fams}  # fmt: skip
         found = probe_bus(port, self.motor_ids, fams, bauds)

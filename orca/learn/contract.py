@@ -95,8 +95,8 @@ class ObservationContract:
         for key, ft in features.items():
             if key.startswith(IMAGE_PREFIX):
                 shape = tuple(ft["shape"])
-                names = list(ft.get("names") or [])
-                if names[:1] == ["channels"] or (len(shape) == 3 and shape[0] == 3 and shape[-1] != 3):
+                axes = list(ft.get("names") or [])
+                if axes[:1] == ["channels"] or (len(shape) == 3 and shape[0] == 3 and shape[-1] != 3):
                     h, w = int(shape[1]), int(shape[2])
                 else:
                     h, w = int(shape[0]), int(shape[1])

@@ -271,6 +271,7 @@ def run_eval(overrides: Sequence[str], *, echo: Callable[[str], None] = print) -
     keys = [o.lstrip("+~").partition("=")[0] for o in rest]
     if "task" not in keys:
         raise OrcaError("orca eval needs a task: add task=<name> (e.g. task=cube)")
+    assert settings.path is not None  # split() refuses a missing one
     policy = LeRobotPolicyAdapter.from_pretrained(
         settings.path, device=settings.device, dataset_root=settings.dataset_root
     )

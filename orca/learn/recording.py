@@ -10,6 +10,7 @@ and sources' episode resets and to the scheduler's stop, and shows a progress li
 
 from __future__ import annotations
 
+import functools
 import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -89,9 +90,9 @@ def recording_overrides(overrides: Sequence[str]) -> tuple[list[str], list[str]]
             notes.append(f"sink.cameras=[{','.join(cams)}] (the task's cameras)")
         if not _given(out, "sink.camera_rate_hz"):
             out.append("sink.camera_rate_hz=null")  # a frame every tick: the pipeline ticks at the dataset fps
-        for key in ("camera_width", "camera_height"):  # the sink renders at the size the dataset stores
-            if key in task and not _given(out, f"sink.{key}"):
-                out.append(f"sink.{key}={int(task[key])}")
+        for dim in ("camera_width", "camera_height"):  # the sink renders at the size the dataset stores
+            if dim in task and not _given(out, f"sink.{dim}"):
+                out.append(f"sink.{dim}={int(task[dim])}")
     if sink_type == "real":
         cams = list(rec.get("cameras") or task.get("cameras") or [])
         have = dict((composed.get("sink") or {}).get("cameras") or {})
@@ -103,9 +104,9 @@ def recording_overrides(overrides: Sequence[str]) -> tuple[list[str], list[str]]
                 f"'sink.cameras={{{','.join(f'{c}:{i}' for i, c in enumerate(cams))}}}', or record fewer with "
                 f"recorder.cameras=[{','.join(c for c in cams if c in have)}]"
             )
-        for key in ("camera_width", "camera_height"):  # the sink resizes to the size the dataset stores
-            if key in task and not _given(out, f"sink.{key}"):
-                out.append(f"sink.{key}={int(task[key])}")
+        for dim in ("camera_width", "camera_height"):  # the sink resizes to the size the dataset stores
+            if dim in task and not _given(out, f"sink.{dim}"):
+                out.append(f"sink.{dim}={int(task[dim])}")
     if _is_demonstrator(source_type) and not _given(out, "pipeline.deterministic"):
         out.append("pipeline.deterministic=true")
         notes.append(f"pipeline.deterministic=true (source={source_type} is a scripted demonstrator: simulated time)")
@@ -176,10 +177,15 @@ def record(
 
     for node in nodes.values():
         if node is not sink and node is not recorder and callable(getattr(node, "reset_episode", None)):
-            resets.append(lambda seed, t, node=node: reset_component(node, seed, t) and None)
+            resets.append(functools.partial(reset_component, node))
         if hasattr(node, "state_provider") and sink is not None:  # a demonstrator that reads privileged state
             node.state_provider = privileged_state_of(sink)
-    recorder.on_reset = (lambda seed, t: [r(seed, t) for r in resets] and None) if resets else None
+
+    def reset_all(seed: int, t: float) -> None:
+        for reset in resets:
+            reset(seed, t)
+
+    recorder.on_reset = reset_all if resets else None
     recorder.success_fn = success_fn(pipeline.context.task)
 
     sched = Scheduler(

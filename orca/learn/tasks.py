@@ -128,7 +128,10 @@ def episode_resetter(sink: Component) -> ResetFn:
     if callable(fn):
         from orca.learn.rollout import reset_component
 
-        return lambda seed, t: reset_component(sink, seed, t) and None
+        def reset(seed: int, t: float) -> None:
+            reset_component(sink, seed, t)
+
+        return reset
     if sink.name == "sim":
         holder: dict[str, SimTaskEpisodes] = {}
 

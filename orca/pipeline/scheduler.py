@@ -24,12 +24,12 @@ import math
 import signal
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 from orca.errors import OrcaError
-from orca.pipeline.component import Component, Inputs, Kind, Recorder
+from orca.pipeline.component import Clock, Component, Inputs, Kind, Recorder
 from orca.pipeline.graph import Graph
 from orca.pipeline.timing import LatencyRing, RealClock, SimClock, sleep_until
 
@@ -121,7 +121,7 @@ class Scheduler:
         rate_hz: float = 100.0,
         *,
         deterministic: bool = False,
-        clock: RealClock | SimClock | None = None,
+        clock: Clock | None = None,
         spin_s: float = 0.001,
         on_status: Callable[[RunReport], None] | None = None,
         status_period_s: float = 1.0,
@@ -134,7 +134,7 @@ class Scheduler:
         self.rate_hz = float(rate_hz)
         self.period = 1.0 / self.rate_hz
         self.deterministic = deterministic
-        self.clock = clock or (SimClock() if deterministic else RealClock())
+        self.clock: Clock = clock or (SimClock() if deterministic else RealClock())
         self.spin_s = spin_s
         self.on_status = on_status
         self.status_period_s = status_period_s
@@ -364,7 +364,7 @@ class Scheduler:
                 self._seen[key] = slot.seq
         return Inputs(values, fresh)
 
-    def _write(self, name: str, out: dict[str, Any], t: float, origin: float = float("nan"),
+    def _write(self, name: str, out: Mapping[str, Any], t: float, origin: float = float("nan"),
                handed_over: float | None = None) -> None:  # fmt: skip
         """Publish a node's outputs; ``origin`` is its fresh inputs' (NaN for a source: then each value's own
         receive time, or ``handed_over``/``t`` when it has none)."""

@@ -282,7 +282,7 @@ class LeRobotRecorder(Recorder):
         raw = cls(cls.Config.model_validate(params), self.ctx)
         raw.node_name = f"{self.node_name}.raw"
         self.raw_path = path
-        return raw
+        return raw  # type: ignore[return-value]  # registry kind 'recorder' holds Recorder classes
 
     def stop(self) -> None:
         try:

@@ -9,13 +9,16 @@ the last command.  Rejections are counted in the run summary.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from orca.core.types import HandFrame, OrcaJointPositions
 from orca.pipeline.component import Inputs, RunContext
 from orca.pipeline.component import Retargeter as RetargeterNode
 from orca.pipeline.registry import register
 from orca.retarget.config import KeyVectorConfig
+
+if TYPE_CHECKING:
+    from orca.retarget.retargeter import Retargeter
 
 
 @register("retargeter", "keyvector")
@@ -29,7 +32,7 @@ class KeyVectorRetargeter(RetargeterNode):
 
     def __init__(self, config: KeyVectorConfig, context: RunContext) -> None:
         super().__init__(config, context)
-        self._rt = None  # built in start(): parsing the URDF is not free
+        self._rt: Retargeter | None = None  # built in start(): parsing the URDF is not free
         self._evaluations = 0
         self._solves = 0
 

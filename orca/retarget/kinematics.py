@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from orca.core.joints import FINGERS, JOINT_INDEX, JOINT_NAMES, JOINT_SITES, NUM_JOINTS, PALM_SITE, TIP_SITES
+from orca.core.joints import FINGERS, JOINT_INDEX, JOINT_NAMES, JOINT_SITES, NUM_JOINTS, PALM_SITE, TIP_SITES, Side
 from orca.errors import OrcaError
 
 #: Keypoints the retargeter and the metrics use: the palm origin, every joint site and every fingertip.
@@ -453,7 +453,7 @@ class LinearMap:
 
 
 def load_kinematics(
-    side: str = "right", urdf: str | Path | None = None, keypoints: Sequence[str] = DEFAULT_KEYPOINTS
+    side: Side = "right", urdf: str | Path | None = None, keypoints: Sequence[str] = DEFAULT_KEYPOINTS
 ) -> HandKinematics:
     """The kinematics of the shipped hand model for ``side`` (or of ``urdf``), parsed once per process."""
     if urdf is None:

@@ -295,7 +295,7 @@ class KeyVectorObjective:
     def start(self, x: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
         """:meth:`evaluate` at a frame's warm start.  The warm start is the previous frame's solution, the last
         point the kinematics were evaluated at: only the targets changed, so no FK runs."""
-        if self._last_x is not None and np.array_equal(self._last_x, x):
+        if self._last_x is not None and self._last_y is not None and np.array_equal(self._last_x, x):
             cost = self._cost(x, self._last_y - self.targets)
         else:
             cost = self.trial(x)

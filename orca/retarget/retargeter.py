@@ -22,7 +22,7 @@ import logging
 import math
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -33,7 +33,7 @@ from orca.retarget.config import KeyVectorConfig
 from orca.retarget.filters import LowPass, OneEuroFilter
 from orca.retarget.normalise import BadFrameError, BoneCalibrator, normalise_landmarks, palm_side_score
 from orca.retarget.objective import KeyVectorObjective, RobotGeometry, objective_keypoints
-from orca.retarget.solver import solve
+from orca.retarget.solver import SolveResult, solve
 
 _WRIST = JOINT_INDEX["wrist"]
 log = logging.getLogger("orca.retarget")
@@ -104,7 +104,7 @@ class Retargeter:
         self.frames = 0
         self.rejected = 0
         self.last_error: str | None = None
-        self.last_solve = None
+        self.last_solve: SolveResult | None = None
         self.last_local: np.ndarray | None = None
         self._bones_version = -1
         self._side_scores: list[float] | None = []  # None once the side was confirmed
@@ -130,7 +130,7 @@ class Retargeter:
             cfg = load_config(None, **{**{k: v for k, v in config.items() if k != "type"}, **overrides})
         else:
             cfg = load_config(config, **overrides)
-        return cls(cfg, side=side, hand_model=model)
+        return cls(cfg, side=cast(Side, side), hand_model=model)  # __init__ validates the side
 
     # --- state ----------------------------------------------------------------------------------------------
     @property
@@ -208,6 +208,7 @@ class Retargeter:
             self._explain_calibration()
             return None
         if self._bones_version != self._calibrator.version:
+            assert self._calibrator.lengths is not None  # add() said calibrated
             self.objective.set_bones(self._calibrator.lengths)
             self._bones_version = self._calibrator.version
         obj = self.objective

@@ -20,6 +20,7 @@ links (palm, phalanges) collide with each other and with objects; the forearm an
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -88,7 +89,7 @@ def add_hand(root, desc: HandDescription, pos: Sequence[float] = (0.0, 0.0, 0.0)
     """Add the hand's bodies (root link at ``pos``/``quat`` in ``parent``, default the worldbody), its actuators
     and contact excludes to ``root``.  Returns the hand's root body element."""
     parent = root.worldbody if parent is None else parent
-    bodies: dict[str, object] = {}
+    bodies: dict[str, Any] = {}  # dm_control mjcf elements
     for link in desc.links:
         joint = desc.joint_of(link.name)
         if joint is None:

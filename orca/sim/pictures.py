@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -29,7 +30,7 @@ def env_picture(env_id: str, pose: str | None = None, width: int = 640, height: 
     import orca.sim  # noqa: F401
     from orca.sim.scenes import palm_world
 
-    env = gym.make(env_id, render_mode="rgb_array").unwrapped
+    env: Any = gym.make(env_id, render_mode="rgb_array").unwrapped  # an OrcaSimEnv: its private renderers are used
     env.reset(seed=0)
     if pose is not None:
         target = env.hand_model.named_pose(pose)

@@ -10,6 +10,7 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
+import numpy.typing as npt
 
 #: The x = 0 mirror that turns a right hand into a left hand.
 MIRROR_X = np.diag([-1.0, 1.0, 1.0, 1.0])
@@ -28,7 +29,7 @@ def rpy_matrix(rpy: Sequence[float]) -> np.ndarray:
     )
 
 
-def transform(xyz: Sequence[float] = (0.0, 0.0, 0.0), rpy: Sequence[float] = (0.0, 0.0, 0.0)) -> np.ndarray:
+def transform(xyz: npt.ArrayLike = (0.0, 0.0, 0.0), rpy: Sequence[float] = (0.0, 0.0, 0.0)) -> np.ndarray:
     """4×4 transform from a translation and URDF roll-pitch-yaw."""
     t = np.eye(4)
     t[:3, :3] = rpy_matrix(rpy)
@@ -36,7 +37,7 @@ def transform(xyz: Sequence[float] = (0.0, 0.0, 0.0), rpy: Sequence[float] = (0.
     return t
 
 
-def translation(xyz: Sequence[float]) -> np.ndarray:
+def translation(xyz: npt.ArrayLike) -> np.ndarray:
     return transform(xyz)
 
 
@@ -87,7 +88,7 @@ def matrix_to_quat(rot: np.ndarray) -> tuple[float, float, float, float]:
     return tuple(float(v) for v in qa)  # type: ignore[return-value]
 
 
-def frame_from_axes(origin: Sequence[float], z: Sequence[float], y_hint: Sequence[float]) -> np.ndarray:
+def frame_from_axes(origin: npt.ArrayLike, z: npt.ArrayLike, y_hint: npt.ArrayLike) -> np.ndarray:
     """A right-handed frame at ``origin`` with z along ``z`` and y as close to ``y_hint`` as orthogonality allows."""
     zz = np.asarray(z, dtype=np.float64)
     zz = zz / np.linalg.norm(zz)

@@ -192,11 +192,12 @@ class ArmSink(Sink):
             teleop.hold()
 
     def stop(self) -> None:
-        if getattr(self, "_viewer", None) is not None:
-            self._viewer.close()
+        viewer, renderer = getattr(self, "_viewer", None), getattr(self, "_renderer", None)  # None if start failed
+        if viewer is not None:
+            viewer.close()
             self._viewer = None
-        if getattr(self, "_renderer", None) is not None:
-            self._renderer.close()
+        if renderer is not None:
+            renderer.close()
             self._renderer = None
         if getattr(self, "env", None) is not None:
             self.env.close()

@@ -80,7 +80,7 @@ class RealSink(HandSink):
             self._close_cameras()
             raise
         try:
-            hand._require_map()  # type: ignore[attr-defined] - refuse to stiffen an uncalibrated hand
+            hand._require_map()  # type: ignore[attr-defined]  # refuse to stiffen an uncalibrated hand
             if self.config.max_current_ma is not None:
                 hand.set_max_current(self.config.max_current_ma)  # type: ignore[attr-defined]
             hand.enable_torque()
@@ -126,7 +126,7 @@ class RealSink(HandSink):
             self.commands += 1
         elif self.watchdog.expired():
             self.hand.hold()
-        state = self.hand.command(cmd)  # type: ignore[attr-defined] - goals + read in one bus transaction
+        state = self.hand.command(cmd)  # type: ignore[attr-defined]  # goals + read in one bus transaction
         images = {cam.name: cam.latest() for cam in self.cameras}  # the newest frame of each camera
         out: dict[str, Any] = dict(images)
         out["observation"] = Observation(state=state, action=self.last_command, time=t,

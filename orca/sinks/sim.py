@@ -11,7 +11,7 @@ The scene is the task's when a sim task is selected (``task=cube`` loads the cub
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pydantic import Field, field_validator
 
@@ -21,6 +21,9 @@ from orca.errors import ConfigError
 from orca.pipeline.component import ComponentConfig, Inputs
 from orca.pipeline.registry import register
 from orca.sinks.hand_sink import HandSink
+
+if TYPE_CHECKING:
+    from orca.sim.hand import SimOrcaHand
 
 CAMERAS = ("top", "wrist")
 
@@ -51,6 +54,7 @@ class SimSink(HandSink):
 
     Config = SimSinkConfig
     config: SimSinkConfig
+    hand: SimOrcaHand  # what make_hand builds
 
     def output_ports(self) -> dict[str, type]:
         ports: dict[str, type] = {"observation": Observation}

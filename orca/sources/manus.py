@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import threading
 import time
-from typing import Literal
+from typing import Any, Literal
 
 from pydantic import Field
 
@@ -49,7 +49,7 @@ class ManusSource(StreamSource):
         super().start()
         self._clock = ClockMap()
         self._last_seq: dict[int, tuple[int, int]] = {}
-        self._ctx = zmq.Context.instance()
+        self._ctx: Any = zmq.Context.instance()  # (pyzmq's Context is generic over its socket type)
         if self.config.protocol == "orca":
             self._sock = self._ctx.socket(zmq.SUB)
             self._sock.setsockopt(zmq.SUBSCRIBE, b"")

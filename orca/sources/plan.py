@@ -67,7 +67,7 @@ class JointPlan:
 
     def save(self, path: Path) -> None:
         path.parent.mkdir(parents=True, exist_ok=True)
-        meta = {k: np.asarray(v) for k, v in self.meta.items()}
+        meta: dict[str, Any] = {k: np.asarray(v) for k, v in self.meta.items()}  # (savez's own kwargs are not arrays)
         np.savez(path, knots=self.knots, knot_period_s=np.float64(self.knot_period_s),
                  joint_names=np.asarray(JOINT_NAMES), **meta)  # fmt: skip
 

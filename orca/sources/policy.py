@@ -52,6 +52,7 @@ class PolicySource(Source):
     def start(self) -> None:
         from orca.learn.policy import LeRobotPolicyAdapter
 
+        assert self.config.path is not None  # __init__ refuses a missing one
         self.policy = LeRobotPolicyAdapter.from_pretrained(
             self.config.path, device=self.config.device, dataset_root=self.config.dataset_root
         )

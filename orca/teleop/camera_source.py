@@ -11,7 +11,7 @@ import threading
 import time
 from collections import deque
 from collections.abc import Mapping
-from typing import Any, Literal
+from typing import Any, ClassVar, Literal
 
 import numpy as np
 from pydantic import Field
@@ -40,7 +40,7 @@ class MediaPipeSourceConfig(ComponentConfig):
 class MediaPipeSource(Source):
     """Base of the MediaPipe sources: a blocking source whose ``read()`` runs one frame through the tracker."""
 
-    Config = MediaPipeSourceConfig
+    Config: ClassVar[type[MediaPipeSourceConfig]] = MediaPipeSourceConfig  # (subclassed: not a type alias)
     config: MediaPipeSourceConfig
     outputs = {"hand": HandFrame}
     blocking = True
@@ -71,7 +71,7 @@ class MediaPipeSource(Source):
         self._preview = self.config.preview
         model = resolve_model(self.config.model_path, self.config.model_sha256)
         self._open()
-        self._tracker = HandTracker(
+        self._tracker: HandTracker | None = HandTracker(
             model,
             num_hands=self.config.num_hands,
             min_detection_confidence=self.config.min_detection_confidence,
@@ -82,7 +82,8 @@ class MediaPipeSource(Source):
 
     def read(self) -> Mapping[str, Any] | None:
         with self._lock:
-            if getattr(self, "_tracker", None) is None:
+            tracker = getattr(self, "_tracker", None)  # None once stopped (or if __init__ failed)
+            if tracker is None:
                 return None
             grabbed = self._grab()
             if grabbed is None:
@@ -93,7 +94,7 @@ class MediaPipeSource(Source):
 
             rgb = cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)  # contiguous, ~10x faster than a numpy channel flip
             t0 = time.perf_counter()
-            detections = self._tracker.detect(rgb, self._timestamp_s(capture_time))
+            detections = tracker.detect(rgb, self._timestamp_s(capture_time))
             self._detect_ms.append((time.perf_counter() - t0) * 1e3)
             if self._preview:
                 self._show(bgr, detections)

@@ -26,15 +26,15 @@ class MediaPipePublisher:
         self.server_address = server_address
         self.token = token
         self.params = {"camera": camera, "preview": show_video, **source_params}
-        self.publisher = None
+        self.publisher: Any = None  # the running Publisher (orca.teleop.publisher, imported on run)
 
     def run(self, duration_s: float | None = None, max_frames: int | None = None) -> dict[str, float]:
         """Publish until ``duration_s``/``max_frames`` or Ctrl-C; returns the publisher's counters."""
         from orca.teleop.publisher import Publisher, make_source
 
-        self.publisher = Publisher(make_source(self.source_name, params=self.params), self.server_address,
-                                   token=self.token)  # fmt: skip
-        return self.publisher.run(duration_s=duration_s, max_frames=max_frames)
+        self.publisher = publisher = Publisher(make_source(self.source_name, params=self.params), self.server_address,
+                                               token=self.token)  # fmt: skip
+        return publisher.run(duration_s=duration_s, max_frames=max_frames)
 
     def stop(self) -> None:
         if self.publisher is not None:

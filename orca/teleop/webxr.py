@@ -55,6 +55,15 @@ _JSON = json.JSONDecoder(parse_constant=_reject_constant)
 _NUMBER_TYPES = frozenset((int, float))
 
 
+def _finite_number(value: object) -> float:
+    """A finite JSON number, or a drop: ``malformed`` for null, strings and booleans, ``nan`` if not finite."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise _Drop("malformed")
+    if not math.isfinite(value):
+        raise _Drop("nan")
+    return float(value)
+
+
 def _numbers(value: object, n: int) -> np.ndarray:
     """``n`` finite numbers (a JSON list), or a drop: ``shape`` for a wrong length, ``malformed`` for non-numbers
     (null, strings, booleans, nested lists), ``nan`` for values that are not finite."""
@@ -245,12 +254,8 @@ class TelemetryDecoder:
         self.counters.add(f"event_{event}")
 
     def _telemetry(self, msg: dict, host_wall_s: float, now: float) -> list[HandFrame]:
-        ts, wall, se = msg.get("timestamp_ms"), msg.get("client_wall_ms"), msg.get("session_epoch")
-        for v in (ts, wall):
-            if isinstance(v, bool) or not isinstance(v, int | float):
-                raise _Drop("malformed")
-            if not math.isfinite(v):
-                raise _Drop("nan")
+        ts, wall = _finite_number(msg.get("timestamp_ms")), _finite_number(msg.get("client_wall_ms"))
+        se = msg.get("session_epoch")
         if isinstance(se, bool) or not isinstance(se, int):
             raise _Drop("malformed")
         hands = msg.get("hands", {})
@@ -289,8 +294,8 @@ class TelemetryDecoder:
                     hand_frame(
                         webxr_to_mediapipe(joints), side, source=self.source, source_time=source_time,  # type: ignore[arg-type]
                         receive_time=now, world=True, epoch=epoch,
-                    )  # fmt: skip
-                )
+                    )
+                )  # fmt: skip
             except ValueError:
                 self.counters.drop("degenerate")
         if frames:

@@ -45,7 +45,7 @@ LATENCY_SCHEMA = {
     "description": "Per-node step latency (ms) and the loop's figures, once per status period",
     "additionalProperties": {"type": "number"},
 }
-JSON_SCHEMAS = {JOINTS_STATE: JOINTS_SCHEMA, JOINTS_TARGET: JOINTS_SCHEMA, LATENCY: LATENCY_SCHEMA}
+JSON_SCHEMAS: dict[str, dict[str, Any]] = {JOINTS_STATE: JOINTS_SCHEMA, JOINTS_TARGET: JOINTS_SCHEMA, LATENCY: LATENCY_SCHEMA}
 
 
 def camera_topic(camera: str) -> str:
@@ -86,7 +86,7 @@ def hand_model(scene: HandScene, prefix: str, ns: int, *, tint: tuple[float, flo
     from foxglove.messages import Color, CubePrimitive, CylinderPrimitive, SceneEntity, SceneUpdate, SpherePrimitive
     from foxglove.messages import Vector3
 
-    by_link: dict[str, dict[str, list]] = {}
+    by_link: dict[str, dict[str, Any]] = {}  # link -> SceneEntity's primitive lists (cubes, cylinders, spheres)
     for v in scene.visuals:
         r, g, b, a = v.rgba
         if tint is not None:
@@ -118,7 +118,7 @@ def landmarks(frame: HandFrame, ns: int, radius: float = 0.006):
     from orca.teleop.mediapipe_hands import HAND_BONES
 
     p = np.asarray(frame.landmarks, dtype=np.float64)
-    ok = np.isfinite(p).all(axis=1)
+    ok = np.asarray(np.isfinite(p).all(axis=1))
     ident = Pose(position=Vector3(x=0, y=0, z=0), orientation=Quaternion(x=0, y=0, z=0, w=1))
     d = 2 * radius
     spheres = [

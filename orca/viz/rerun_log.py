@@ -34,10 +34,10 @@ class RerunHand:
         self.ghost = ghost
         self.human_offset = human_offset
         self.neutral = np.zeros(len(JOINT_NAMES)) if neutral is None else np.asarray(neutral, dtype=np.float64)
-        self._kinds: dict[str, np.ndarray] = {}
+        kinds: dict[str, list[int]] = {}
         for i, v in enumerate(scene.visuals):
-            self._kinds.setdefault(v.kind, []).append(i)  # type: ignore[attr-defined]
-        self._kinds = {k: np.array(v, dtype=np.intp) for k, v in self._kinds.items()}
+            kinds.setdefault(v.kind, []).append(i)
+        self._kinds: dict[str, np.ndarray] = {k: np.array(v, dtype=np.intp) for k, v in kinds.items()}
         self._last: dict[str, np.ndarray] = {}
         self._sent_images: dict[str, float] = {}
         self._joint_stream_seen = False
@@ -81,7 +81,7 @@ class RerunHand:
             poses = self.scene.visual_poses(arr)
             quats = Rotation.from_matrix(poses[:, :3, :3]).as_quat()
             for kind, idx in self._kinds.items():
-                arch = {"box": rr.Boxes3D, "cylinder": rr.Cylinders3D, "sphere": rr.Ellipsoids3D}[kind]
+                arch: Any = {"box": rr.Boxes3D, "cylinder": rr.Cylinders3D, "sphere": rr.Ellipsoids3D}[kind]
                 self.rec.log(f"hand/{prefix}/{kind}", arch.from_fields(centers=poses[idx, :3, 3],
                              quaternions=quats[idx]))  # fmt: skip
         self.rec.log(f"joints/{prefix}", rr.Scalars(arr))

@@ -36,7 +36,7 @@ class OpenArmBimanualLiftEnv(ArmTaskEnv):
     """Lift a box with both hands of the OpenArm platform."""
 
     platform_name: ClassVar[str] = "openarm_bimanual"
-    task_text: ClassVar[str] = "lift the box with both hands"
+    task_text = "lift the box with both hands"
     default_camera: ClassVar[str] = "task"
     default_episode_steps: ClassVar[int] = 300
 

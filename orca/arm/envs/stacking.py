@@ -36,7 +36,7 @@ class PandaCubeStackingEnv(ArmTaskEnv):
     """Stack the red cube on the blue cube with a Panda and a right Orcahand."""
 
     platform_name: ClassVar[str] = "panda_right"
-    task_text: ClassVar[str] = "put the red cube on the blue cube"
+    task_text = "put the red cube on the blue cube"
     default_camera: ClassVar[str] = "task"
     default_episode_steps: ClassVar[int] = 400
 
