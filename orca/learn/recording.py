@@ -163,7 +163,7 @@ def record(
     if not isinstance(recorder, LeRobotRecorder):
         raise OrcaError("orca record writes LeRobot datasets: use recorder=lerobot (or `orca run recorder=mcap`)")
     sink = nodes.get("sink")
-    resets: list[Callable[[int, float], None]] = []
+    resets: list[Callable[[int, float], object]] = []  # (seed, t) -> anything: each starts an episode
     if sink is not None:
         try:
             resets.append(episode_resetter(sink))

@@ -23,6 +23,7 @@ import threading
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -259,7 +260,7 @@ class _Servicer:
     def __init__(self, server: HandStreamServer) -> None:
         self.s = server
 
-    def Stream(self, request_iterator, context):  # noqa: N802 - the name the proto gives it
+    def Stream(self, request_iterator: Iterator[Any], context: Any) -> Iterator[Any]:  # noqa: N802 - the proto's name
         import grpc
 
         s, pb = self.s, _pb()
