@@ -40,13 +40,13 @@ PEER_ID = "OrcaHandRight-v0"
 
 
 def versions() -> str:
-    from importlib.metadata import version
+    from importlib.metadata import PackageNotFoundError, version
 
     out = []
     for pkg in ("mujoco", "gymnasium", "orca-sim", "numpy"):
         try:
             out.append(f"{pkg} {version(pkg)}")
-        except Exception:
+        except PackageNotFoundError:
             out.append(f"{pkg} ?")
     return ", ".join(out)
 

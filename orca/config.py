@@ -45,7 +45,7 @@ def compose(overrides: Sequence[str] = (), config_name: str = "config") -> Any:
     try:
         with initialize_config_dir(config_dir=str(conf_dir()), version_base=None, job_name="orca"):
             cfg = hydra_compose(config_name=config_name, overrides=overrides)
-    except Exception as e:  # hydra raises several types; all become one line
+    except Exception as e:  # noqa: BLE001 - hydra raises several types; all become one line
         raise ConfigError(translate_hydra_error(e, overrides)) from None
     finally:
         GlobalHydra.instance().clear()

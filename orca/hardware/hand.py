@@ -90,7 +90,7 @@ def _torque_off_at_exit() -> None:  # pragma: no cover - exercised at interprete
     for hand in list(_OPEN_HANDS):
         try:
             hand.disconnect()
-        except Exception:
+        except Exception:  # noqa: BLE001 - at interpreter exit every open hand gets its torque-off attempt
             pass
 
 

@@ -60,7 +60,7 @@ class SerialLink:
             ) from None
         try:
             self._fd = self._ser.fileno()
-        except Exception:
+        except Exception:  # noqa: BLE001 - a port without a file descriptor (pyserial URL handlers): no lock, no select
             self._fd = None
         if self._fd is not None and self.exclusive:
             try:
@@ -77,14 +77,14 @@ class SerialLink:
                 pass
         try:
             self._ser.set_low_latency_mode(True)  # FTDI: 1 ms instead of the 16 ms latency timer
-        except Exception:
+        except Exception:  # noqa: BLE001 - an optional speed-up
             pass  # not an FTDI adapter, or no permission: `orca doctor` reports the timer
 
     def close(self) -> None:
         if self._ser is not None:
             try:
                 self._ser.close()
-            except Exception:
+            except Exception:  # noqa: BLE001 - closing a port that is already gone is best effort
                 pass
         self._ser = None
         self._fd = None
@@ -98,7 +98,7 @@ class SerialLink:
         if self._ser is not None:
             try:
                 self._ser.baudrate = self.baudrate
-            except Exception as e:
+            except Exception as e:  # noqa: BLE001 - whatever pyserial raises here, the link is gone
                 raise self._lost(e) from None
 
     @property
@@ -124,7 +124,7 @@ class SerialLink:
                     view = view[n:]
             else:
                 self._ser.write(data)
-        except (OSError, Exception) as e:  # serial.SerialException derives from OSError on posix
+        except Exception as e:  # noqa: BLE001 - OSError, serial.SerialException, ...: the link is gone
             raise self._lost(e) from None
         self.bytes_tx += len(data)
 
@@ -167,5 +167,5 @@ class SerialLink:
             time.sleep(settle_s)
         try:
             self._ser.reset_input_buffer()
-        except Exception as e:
+        except Exception as e:  # noqa: BLE001 - whatever pyserial raises here, the link is gone
             raise self._lost(e) from None

@@ -63,7 +63,7 @@ def _try_import(module: str) -> bool:
             return False  # the module (or its package) does not exist: not an error, just not there
         _IMPORT_ERRORS[module] = f"{type(e).__name__}: {e}"
         return False
-    except Exception as e:  # a broken component must not hide the others; its error is reported on lookup
+    except Exception as e:  # noqa: BLE001 - a broken component must not hide the others (reported on lookup)
         _IMPORT_ERRORS[module] = f"{type(e).__name__}: {e}"
         return False
 

@@ -38,7 +38,7 @@ class CameraRenderer:
         self.width, self.height = int(width), int(height)
         try:
             self._renderer = mujoco.Renderer(model, self.height, self.width)
-        except Exception as e:  # no GL at all: one line that names the fix
+        except Exception as e:  # noqa: BLE001 - no GL at all: one line that names the fix
             raise OrcaError(
                 f"cannot open an OpenGL context for offscreen rendering ({type(e).__name__}: {e}); on a headless "
                 "Linux machine install libegl1 + libgl1-mesa-dri (or libosmesa6 and set MUJOCO_GL=osmesa)"

@@ -27,6 +27,6 @@ def open_passive_viewer(model: Any, data: Any) -> Any:
 
     try:
         return mujoco.viewer.launch_passive(model, data, show_left_ui=False, show_right_ui=False)
-    except Exception as e:  # macOS needs `mjpython`; a broken GL stack fails here
+    except Exception as e:  # noqa: BLE001 - macOS needs `mjpython`; a broken GL stack fails here
         hint = " (on macOS run the script with `mjpython`)" if sys.platform == "darwin" else ""
         raise OrcaError(f"cannot open the MuJoCo viewer: {e}{hint}") from None

@@ -53,7 +53,7 @@ def read_messages(path: Path, topic: str | None = None) -> tuple[dict[str, str],
             f.seek(0)
             try:
                 return collect(NonSeekingReader(f, validate_crcs=False), tolerate_truncation=True)
-            except Exception as e:
+            except Exception as e:  # noqa: BLE001 - mcap raises many types for a file that is not MCAP
                 raise OrcaError(
                     f"source.path: {path} is not a readable MCAP file ({e}): give an orca recording"
                 ) from None

@@ -143,7 +143,7 @@ class QuestServer:
         self._loop = loop
         try:
             loop.run_until_complete(self._serve())
-        except BaseException as e:  # reported to start(); the server thread never raises into the void
+        except BaseException as e:  # noqa: BLE001 - reported to start(); the server thread never raises into the void
             self._error = e
             self._ready.set()
         finally:
@@ -235,7 +235,7 @@ class QuestServer:
             level = str(body.get("level", "info"))
             level = level if level in LOG_LEVELS else "other"  # a counter per level name would grow without bound
             message = str(body.get("message", ""))[:500]
-        except Exception:
+        except Exception:  # noqa: BLE001 - any malformed body is a 400, never a server error
             self.counters.drop("bad_log")
             return web.Response(status=400, text="expected JSON {level, message}")
         self.counters.add(f"client_{level}")

@@ -492,8 +492,8 @@ def _fine_timer_slack() -> None:
 
         libc = ctypes.CDLL(None, use_errno=True)
         libc.prctl(29, 1, 0, 0, 0)  # PR_SET_TIMERSLACK
-    except Exception:
-        pass
+    except (OSError, AttributeError):
+        pass  # not Linux (no libc, or no prctl): the default slack only blurs the emulated wire timing
 
 
 __all__ = ["Emulator", "EmulatorStats", "MotorSpec", "specs_from_hand"]
