@@ -13,7 +13,6 @@ nothing (the test suite runs it).
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import subprocess
 import tempfile

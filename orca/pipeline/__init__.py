@@ -16,7 +16,7 @@ from orca.errors import ConfigError
 from orca.pipeline.component import Component, Kind, RunContext
 from orca.pipeline.graph import Graph, GraphError, build_graph
 from orca.pipeline.scheduler import PipelineError, RunReport, Scheduler
-from orca.pipeline.settings import PipelineSettings, pipeline_settings
+from orca.pipeline.settings import pipeline_settings
 
 __all__ = [
     "Pipeline", "build_pipeline", "make_component", "Graph", "GraphError", "PipelineError", "RunReport", "Scheduler",

@@ -117,7 +117,7 @@ def _download_wheel(dest: Path) -> Path:
     ]  # fmt: skip
     print(f"downloading {WHEEL_REQUIREMENT} (35.7 MB, not installed) to extract its hand models …", flush=True)
     try:
-        proc = subprocess.run(cmd, capture_output=True, text=True)
+        proc = subprocess.run(cmd, capture_output=True, text=True, check=False)  # its failure is explained below
     except FileNotFoundError:
         raise OrcaError(f"cannot run {sys.executable} -m pip: install pip, or pass --wheel PATH") from None
     if proc.returncode != 0:

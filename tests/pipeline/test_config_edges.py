@@ -12,7 +12,7 @@ import pytest
 
 from orca.config import compose
 from orca.core.types import HandFrame, OrcaJointPositions
-from orca.errors import ConfigError, OrcaError
+from orca.errors import ConfigError
 from orca.pipeline import build_pipeline
 from orca.pipeline.component import ComponentConfig, Retargeter, Sink, Source
 from orca.pipeline.graph import build_graph

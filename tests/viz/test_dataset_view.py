@@ -42,7 +42,7 @@ def _rrd_entities(path: Path) -> set[str]:
     import rerun_cli
 
     cli = Path(rerun_cli.__file__).parent / "rerun"
-    out = subprocess.run([str(cli), "rrd", "print", str(path)], capture_output=True, text=True, timeout=60,
+    out = subprocess.run([str(cli), "rrd", "print", str(path)], capture_output=True, text=True, timeout=60, check=True,
                          env={**os.environ, "RERUN_ANALYTICS": "false"}).stdout  # fmt: skip
     return {line.split(" - ")[1].strip() for line in out.splitlines() if line.startswith("Chunk(") and " - " in line}
 

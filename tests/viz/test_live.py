@@ -38,7 +38,7 @@ def _rrd_print(path: Path) -> str:
     import rerun_cli
 
     cli = Path(rerun_cli.__file__).parent / "rerun"  # the bundled CLI binary (python -m rerun costs seconds)
-    return subprocess.run([str(cli), "rrd", "print", str(path)], capture_output=True, text=True, timeout=60,
+    return subprocess.run([str(cli), "rrd", "print", str(path)], capture_output=True, text=True, timeout=60, check=True,
                           env={**os.environ, "RERUN_ANALYTICS": "false"}).stdout  # fmt: skip
 
 
