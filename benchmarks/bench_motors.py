@@ -261,7 +261,7 @@ def main() -> None:
                       f"({res['bytes_per_loop']:.0f} B/loop, limit {res['limit_hz']:.0f} Hz, "
                       f"{100 * res['efficiency']:.0f} %; p50 {res['p50_ms']:.2f} ms, p99 {res['p99_ms']:.2f} ms)",
                       flush=True)  # fmt: skip
-    cpu = next((ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo") if ln.startswith("model name")), "?")
+    cpu = next((ln.split(":", 1)[1].strip() for ln in Path("/proc/cpuinfo").read_text().splitlines() if ln.startswith("model name")), "?")
     import orca_core
 
     print()

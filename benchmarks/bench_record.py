@@ -248,7 +248,7 @@ def main() -> None:
             rows["recorder=lerobot"].append(bench_pipeline(args.seconds, True, tmp / f"p{r}"))
             rows["recorder=none"].append(bench_pipeline(args.seconds, False, tmp / f"q{r}"))
         for name, rs in rows.items():
-            m = lambda k: statistics.median(x[k] for x in rs)  # noqa: E731
+            m = lambda k: statistics.median(x[k] for x in rs)  # noqa: E731, B023 - used at once, in this iteration
             print(f"| {name} | {m('rate'):.1f} | {m('overruns'):g} | {m('late'):g} | {m('frames'):g} | {m('tick_p50'):.1f} | "
                   f"{m('tick_p99'):.1f} | {m('sink_p99'):.1f} | {m('rec_p99'):.1f} |")  # fmt: skip
         print("(the recorder's p99 includes the one tick that encodes and commits the episode)")

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import datetime
+import functools
 import os
 import platform
 import statistics
@@ -192,8 +193,8 @@ def bench_vector(n: int, rounds: int, nums: tuple[int, ...] = (1, 2, 4, 8), min_
     for mode in ("sync", "async"):
         for num in nums:
             steps = max(min_steps, n // num)
-            res = interleave({"ours": lambda: _vector_throughput(_ours_hand, num, mode, steps, warmup),
-                              "peer": lambda: _vector_throughput(make_peer, num, mode, steps, warmup)},
+            res = interleave({"ours": functools.partial(_vector_throughput, _ours_hand, num, mode, steps, warmup),
+                              "peer": functools.partial(_vector_throughput, make_peer, num, mode, steps, warmup)},
                              rounds)  # fmt: skip
             rows.append((mode, num, statistics.median(res["ours"]), statistics.median(res["peer"]),
                          ratio(res["ours"], res["peer"])))  # fmt: skip

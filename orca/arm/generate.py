@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from orca.arm.platforms import ArmMount, Platform, platforms
 from orca.arm.spec import ArmSpec, Quat, quat_to_matrix
@@ -240,11 +241,11 @@ def _scene(root: mjcf.RootElement, platform: Platform) -> None:
                            fovy=45)
 
 
-def look_at(pos: np.ndarray, target: np.ndarray, up: np.ndarray = np.array([0.0, 0.0, 1.0])) -> np.ndarray:
+def look_at(pos: np.ndarray, target: np.ndarray, up: npt.ArrayLike = (0.0, 0.0, 1.0)) -> np.ndarray:
     """MuJoCo camera ``xyaxes`` for a camera at ``pos`` looking at ``target`` (cameras look along their −z)."""
     z = pos - target
     z = z / np.linalg.norm(z)
-    x = np.cross(up, z)
+    x = np.cross(np.asarray(up, dtype=np.float64), z)
     if np.linalg.norm(x) < 1e-9:  # looking straight down: keep image-up along +x (forward)
         x = np.cross(np.array([1.0, 0.0, 0.0]), z)
     x = x / np.linalg.norm(x)

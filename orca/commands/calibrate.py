@@ -30,7 +30,7 @@ def register(app: typer.Typer) -> None:
         hand = make_hand(list(ctx.args), port, baudrate, calibration)
         with stopping_safely(lambda: what_was_kept(hand.calibration_path, hand.model)):
             try:
-                ok, msg = hand.connect()
+                _ok, msg = hand.connect()
                 echo(f"{msg} on {hand.port} ({hand.model.name}, {hand.model.family} at {hand.baudrate} baud)")
                 with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                               TimeElapsedColumn()) as bar:  # fmt: skip

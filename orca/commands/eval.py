@@ -15,5 +15,5 @@ def register(app: typer.Typer) -> None:
         """
         from orca.learn.evaluate import run_eval
 
-        report, out = run_eval(list(ctx.args), echo=lambda m: typer.echo(m, err=True))
+        _report, out = run_eval(list(ctx.args), echo=lambda m: typer.echo(m, err=True))
         typer.echo(str(out / "report.json"))

@@ -31,7 +31,7 @@ def register(app: typer.Typer) -> None:
 
         with stopping_safely():
             try:
-                ok, msg = hand.connect()
+                _ok, msg = hand.connect()
                 echo(f"{msg} on {hand.port}")
                 echo("The fingers will wind in and out under a low current limit: keep the hand free of objects.")
                 report = hand.tension(prompt=prompt, progress=progress, hold=hold, stall_window_s=stall_window_s,

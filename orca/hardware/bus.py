@@ -457,7 +457,7 @@ class DynamixelBus(Bus):
             pkt = dxl.instruction(dxl.BROADCAST_ID, dxl.BULK_READ, params)
             got = self._exchange(pkt, [i for i, _, _ in todo], sum(dxl.status_size(n) for _, _, n in todo),
                                  reply_len={i: n for i, _, n in todo})  # fmt: skip
-            for i, a, n in todo:
+            for i, _a, n in todo:
                 if i in got and len(got[i][1]) == n:
                     out.data[i], out.errors[i] = got[i][1], got[i][0]
             todo = [t for t in todo if t[0] not in out.data]

@@ -258,7 +258,7 @@ def render(rep: DoctorReport) -> str:
             d = "-" if m.return_delay_us is None else f"{m.return_delay_us:.0f}"
             tq = "-" if m.torque is None else ("on" if m.torque else "off")
             lines.append(f"{m.motor_id:>3} {m.joint:<11} {m.model:<13} {m.firmware if m.firmware is not None else '-':>3} "
-                         f"{t:>4} {v:>5} {d:>8} {tq:>6} {('0x%02x' % m.hardware_error) if m.hardware_error else '-':>6}")  # fmt: skip
+                         f"{t:>4} {v:>5} {d:>8} {tq:>6} {f'0x{m.hardware_error:02x}' if m.hardware_error else '-':>6}")  # fmt: skip
     mark = {"ok": "ok  ", "warn": "WARN", "error": "FAIL"}
     for f in rep.findings:
         lines.append(f"[{mark[f.level]}] {f.message}")

@@ -230,7 +230,7 @@ class EvalSettings:
         }  # fmt: skip
         fields.update({f"eval.{k}": k for k in ("episodes", "episode_s", "seed", "hold_s", "video", "output_dir")})
         for ov in overrides:
-            key, sep, value = ov.partition("=")
+            key, _sep, value = ov.partition("=")
             if key.startswith(("policy.", "eval.")):
                 if key not in fields:
                     import difflib

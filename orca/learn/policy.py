@@ -163,7 +163,7 @@ def _contract_of(
     cams = []
     for key, ft in (cfg.input_features or {}).items():
         if key.startswith(IMAGE_PREFIX):
-            c, h, w = (int(x) for x in ft.shape)
+            _c, h, w = (int(x) for x in ft.shape)
             cams.append(CameraSpec(key[len(IMAGE_PREFIX) :], h, w))
     state = (cfg.input_features or {}).get(STATE_KEY)
     fps, text, names = 30, "", None

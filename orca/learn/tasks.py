@@ -32,7 +32,7 @@ def task_metrics(obs: Observation, task: Mapping[str, Any]) -> dict[str, float]:
     pose = ex.get("cube_pose")
     if pose is not None and np.asarray(pose).size >= 7:
         p = np.asarray(pose, dtype=np.float64).reshape(-1)
-        w, x, y, z = p[3:7] / np.linalg.norm(p[3:7])
+        _w, x, y, _z = p[3:7] / np.linalg.norm(p[3:7])
         alignment = 1.0 - 2.0 * (x * x + y * y)  # world z of the cube's local +z (the red face's normal)
         height = float(p[2])
         cos_ok = math.cos(math.radians(float(task.get("success_angle_deg", 15.0))))

@@ -130,7 +130,7 @@ def build_graph(
 
     order = _topological_order(nodes, edges)
     if rate_hz is not None:
-        for name, comp in nodes.items():
+        for comp in nodes.values():
             r = getattr(comp.config, "rate_hz", None)
             if r is not None and r > rate_hz + 1e-9:
                 raise GraphError(

@@ -67,7 +67,7 @@ class KeyVectorRetargeter(RetargeterNode):
         if self._rt is None:
             return {}
         out = self._rt.stats()
-        done, need = self._rt.calibration_progress
+        done, _need = self._rt.calibration_progress
         out["calibrated"] = float(self._rt.calibrated)
         out["calibration_frames"] = float(done)
         if self._solves:

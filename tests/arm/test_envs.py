@@ -19,7 +19,7 @@ def test_gymnasium_env_checker(env_id):
     env = gym.make(env_id, render_mode="rgb_array", width=96, height=72)
     try:
         check_env(env.unwrapped)  # includes the render check of every declared (headless-usable) mode
-        obs, info = env.reset(seed=0)
+        obs, _info = env.reset(seed=0)
         assert env.observation_space.contains(obs)
         frame = env.render()
         assert frame.shape == (72, 96, 3) and frame.dtype == np.uint8 and frame.std() > 5  # a picture, not a blank
@@ -66,7 +66,7 @@ def test_stacking_success_failure_and_truncation():
     env.reset(seed=0)
     hold = env.home_action()
     # cubes apart: no success, and truncation at the step limit
-    for k in range(3):
+    for _k in range(3):
         _, reward, terminated, truncated, info = env.step(hold)
         assert not terminated and not info["is_success"]
         assert 0.0 <= reward <= 1.0

@@ -20,7 +20,7 @@ def _run(overrides: list[str], ticks: int):
 
 
 def test_synthetic_wrist_moves_the_panda():
-    pipe, report = _run(["source=synthetic", "sink=arm", "platform=panda"], 150)
+    pipe, _report = _run(["source=synthetic", "sink=arm", "platform=panda"], 150)
     sink = pipe.nodes["sink"]
     teleop = sink.teleop
     ctrl = teleop.controllers["right"]

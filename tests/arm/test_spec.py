@@ -61,9 +61,9 @@ def test_published_limits():
         assert np.all(arm.lower < arm.upper)
         assert np.all((arm.lower <= arm.home) & (arm.home <= arm.upper))
     # the left arm mirrors the right one's shoulder
-    r, l = openarm_spec("right"), openarm_spec("left")
-    assert l.joints[0].range == (-r.joints[0].range[1], -r.joints[0].range[0])
-    assert l.joints[6].axis == (0.0, -1.0, 0.0)
+    r, left = openarm_spec("right"), openarm_spec("left")
+    assert left.joints[0].range == (-r.joints[0].range[1], -r.joints[0].range[0])
+    assert left.joints[6].axis == (0.0, -1.0, 0.0)
 
 
 @pytest.mark.parametrize("name", sorted(platforms()))
@@ -77,12 +77,12 @@ def test_mjcf_kinematics_equal_spec(name, request):
     m, d = robot.model, robot.data
     rng = np.random.default_rng(7)
     for _ in range(5):
-        for side, arm in robot.arms.items():
+        for _side, arm in robot.arms.items():
             spec = arm.mount.arm
             q = rng.uniform(spec.lower, spec.upper)
             d.qpos[arm.qadr] = q
         mujoco.mj_kinematics(m, d)
-        for side, arm in robot.arms.items():
+        for _side, arm in robot.arms.items():
             base = np.eye(4)
             base[:3, :3] = np.array(_quat_mat(arm.mount.quat))
             base[:3, 3] = arm.mount.pos

@@ -15,7 +15,7 @@ def _video(path, colour_bgr=(0, 0, 255), size=(320, 240), frames=10, fps=30.0):
 
     w = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"mp4v"), fps, size)
     assert w.isOpened()
-    for i in range(frames):
+    for _i in range(frames):
         img = np.zeros((size[1], size[0], 3), np.uint8)
         img[:] = colour_bgr
         img[:, : size[0] // 8] = (255, 255, 255)  # a white band on the left, cropped away for a square output

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -156,7 +157,7 @@ def test_overheating_holds_with_torque_off_then_resumes_when_cool(calibrated):
     hand.on_event = events.append
     hand.enable_torque()
     emu.set_temperature(9, 75.0)  # middle_pip: above the 70 °C limit
-    for reads in range(1, 10):  # a jump of 50 °C must be read again and again before it counts, then trips
+    for reads in range(1, 10):  # noqa: B007 - counted below: a jump of 50 °C must be read again and again, then trips
         hand.get_joint_position()
         if hand.thermal.latched:
             break
@@ -206,7 +207,7 @@ def test_feetech_overload_is_rearmed(calibrated):
 
 def test_unplugged_motor_cable_stops_with_torque_off_and_calibration_intact(calibrated):
     emu, path = calibrated("dynamixel")
-    before = open(path).read()
+    before = Path(path).read_text()
     hand = connected(emu, path, options=HardwareOptions(stale_after_s=0.1))
     hand.enable_torque()
     emu.power_off([10, 11, 12])  # the pinky/middle branch of the daisy chain is pulled
@@ -215,7 +216,7 @@ def test_unplugged_motor_cable_stops_with_torque_off_and_calibration_intact(cali
             hand.get_joint_position()
             time.sleep(0.01)
     assert not any(m.torque for m in emu.motors if m.powered)
-    assert open(path).read() == before
+    assert Path(path).read_text() == before
     hand.disconnect()
 
 
@@ -223,7 +224,7 @@ def test_usb_unplug_mid_run_is_a_clear_error(calibrated):
     from orca.hardware.link import PortLostError
 
     emu, path = calibrated("dynamixel")
-    before = open(path).read()
+    before = Path(path).read_text()
     hand = connected(emu, path)
     hand.enable_torque()
     emu.unplug()
@@ -234,7 +235,7 @@ def test_usb_unplug_mid_run_is_a_clear_error(calibrated):
     msg = str(err.value)
     assert "lost the serial port" in msg and "plug it back in" in msg and "\n" not in msg
     hand.disconnect()
-    assert not hand.is_connected() and open(path).read() == before
+    assert not hand.is_connected() and Path(path).read_text() == before
 
 
 def test_corrupted_replies_while_streaming_are_retried_and_counted(calibrated):

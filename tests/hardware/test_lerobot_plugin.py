@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
 import pytest
 
@@ -14,7 +15,7 @@ def test_lerobot_robot_drives_the_emulated_hand(calibrated, tmp_path):
 
     emu, path = calibrated("dynamixel")
     (tmp_path / "cal").mkdir()
-    (tmp_path / "cal" / "right.yaml").write_bytes(open(path, "rb").read())
+    (tmp_path / "cal" / "right.yaml").write_bytes(Path(path).read_bytes())
     robot = OrcaHand(OrcaHandConfig(backend="real", port=emu.port, id="right", calibration_dir=tmp_path / "cal"))
     assert robot._calibration_path == tmp_path / "cal" / "right.yaml"
     robot.connect(calibrate=False)

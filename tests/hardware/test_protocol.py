@@ -90,7 +90,7 @@ def test_fast_sync_status_layout_matches_the_sdk_parser():
 
 def test_feetech_checksum_and_parse():
     pkt = ft.status(5, 0x20, b"\x00\x08")
-    r, p, end = ft.parse(bytearray(b"\xff" + pkt))  # a stray FF before the header
+    r, p, _end = ft.parse(bytearray(b"\xff" + pkt))  # a stray FF before the header
     assert r == ft.ParseResult.PACKET and p.id == 5 and p.error == 0x20 and p.params == b"\x00\x08"
     broken = bytearray(pkt)
     broken[-1] ^= 1

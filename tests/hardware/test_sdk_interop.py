@@ -30,7 +30,7 @@ def dxl_port(dxl_emu):
 
 
 def test_dynamixel_sdk_ping_models_and_firmware(dxl_port):
-    ph, pk, emu = dxl_port
+    ph, pk, _emu = dxl_port
     assert pk.ping(ph, 2)[:2] == (1220, dsdk.COMM_SUCCESS)  # XC330-T288 finger
     assert pk.ping(ph, 1)[:2] == (1080, dsdk.COMM_SUCCESS)  # XC430-T240BB wrist
     assert pk.ping(ph, 30)[1] == dsdk.COMM_RX_TIMEOUT  # absent ids stay silent
@@ -122,7 +122,7 @@ def test_feetech_sdk_ping_sync_read_and_sync_write(ft_emu):
 
 
 def test_id_and_baud_changes_take_effect_after_the_reply(dxl_port):
-    ph, pk, emu = dxl_port
+    ph, pk, _emu = dxl_port
     assert pk.write1ByteTxRx(ph, 3, 7, 30) == (dsdk.COMM_SUCCESS, 0)  # the reply still comes from id 3
     assert pk.ping(ph, 30)[:2] == (1220, dsdk.COMM_SUCCESS) and pk.ping(ph, 3)[1] == dsdk.COMM_RX_TIMEOUT
     assert pk.write1ByteTxRx(ph, 30, 8, 5) == (dsdk.COMM_SUCCESS, 0)  # Baud_Rate 5 = 3 Mbaud

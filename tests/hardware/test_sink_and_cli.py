@@ -144,7 +144,7 @@ def test_orca_stress_aborts_when_hot_and_writes_csv_and_plot(calibrated, tmp_pat
                                            "hand=dynamixel"])  # fmt: skip
     assert r.exit_code == 1, r.output
     assert "ABORTED" in r.output and "°C (limit 70 °C)" in r.output
-    rows = list(csv.reader(open(out / "stress.csv")))
+    rows = list(csv.reader((out / "stress.csv").read_text().splitlines()))
     assert rows[0][:3] == ["t_s", "cycle", "phase"] and len(rows[0]) == 3 + 17
     t = [float(x[0]) for x in rows[1:]]
     assert len(t) > 3 and 0.4 < np.median(np.diff(t)) < 0.7  # polled at 2 Hz

@@ -27,7 +27,7 @@ def test_fk_matches_yourdfpy(kin_right):
 def test_jacobian_matches_finite_differences(kin_right):
     rng = np.random.default_rng(1)
     q = rng.uniform(kin_right.lower, kin_right.upper)
-    p, jac = kin_right.fk_jac(q)
+    _p, jac = kin_right.fk_jac(q)
     eps = 1e-6
     for j in range(17):
         dq = np.zeros(17)

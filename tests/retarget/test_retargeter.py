@@ -94,7 +94,7 @@ def test_real_frames_pinch_where_the_human_pinches(real_run):
 def test_synthetic_pinches_reach_every_fingertip(synthetic_frames):
     """The synthetic programme touches the thumb tip to each fingertip: the robot follows on all four (the
     Orcahand's thumb reaches every fingertip; docs/retarget.md)."""
-    frames, labels = synthetic_frames
+    frames, _labels = synthetic_frames
     rt = Retargeter.from_config("right")
     outs = [rt.retarget(f) for f in frames]
     keep = [i for i, o in enumerate(outs) if o is not None]

@@ -149,7 +149,7 @@ def test_vector_envs(mode):
         obs, _ = envs.reset(seed=3)
         assert obs.shape == (2, 34)
         for _ in range(5):
-            obs, rew, term, trunc, _ = envs.step(envs.action_space.sample())
+            obs, rew, _term, _trunc, _ = envs.step(envs.action_space.sample())
         assert obs.shape == (2, 34) and rew.shape == (2,) and np.all(np.isfinite(obs))
     finally:
         envs.close()

@@ -24,7 +24,7 @@ class Browser:
         self._events: dict[str, asyncio.Event] = {}
 
     async def __aenter__(self) -> Browser:
-        self.proc = subprocess.Popen(
+        self.proc = subprocess.Popen(  # noqa: ASYNC220 - spawning returns at once; the browser runs beside the loop
             [self.exe, "--headless=new", "--no-sandbox", "--no-first-run", "--no-default-browser-check",
              "--disable-extensions", "--disable-background-networking", "--use-angle=swiftshader",
              "--enable-unsafe-swiftshader", f"--user-data-dir={self.profile}", "--remote-debugging-port=0",

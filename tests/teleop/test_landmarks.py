@@ -28,7 +28,7 @@ def test_webxr_map_keeps_the_thumb_metacarpal_and_drops_the_finger_metacarpals()
 @pytest.mark.parametrize("side", ["right", "left"])
 def test_world_hand_becomes_the_wrist_frame_whatever_the_pose(side):
     for t in np.linspace(0, 2, 7):
-        joints, m = OperatorHand(side).world_25(t)
+        joints, _m = OperatorHand(side).world_25(t)
         frame = L.hand_frame(L.webxr_to_mediapipe(joints), side, source="t", source_time=0.0, receive_time=0.0)
         check_hand_frame(frame, handedness=side)
         expect = mediapipe_local(OperatorHand(side).state(t)[2]) * ([1, 1, 1] if side == "right" else [-1, 1, 1])

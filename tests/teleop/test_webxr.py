@@ -24,7 +24,7 @@ def test_a_good_message_gives_the_reference_hand_frame_and_the_head_pose():
     frames = dec.feed(text, 1e9, 5.0)
     assert [f.handedness for f in frames] == ["right", "left"] and c.get("frames") == 2
     msg = json.loads(text)
-    joints, _ = OperatorHand("right").world_25(0.25)
+    _joints, _ = OperatorHand("right").world_25(0.25)
     ref = hand_frame(webxr_to_mediapipe(np.array(msg["hands"]["right"]["joints"])), "right", source="quest",
                      source_time=0.0, receive_time=5.0, world=True)  # fmt: skip
     np.testing.assert_allclose(frames[0].landmarks, ref.landmarks, atol=1e-12)

@@ -220,6 +220,6 @@ def yaw_quat(yaw: float) -> np.ndarray:
 
 def tilt(quat: np.ndarray) -> float:
     """Angle (rad) between a body's z axis and the world's up."""
-    w, x, y, z = quat
+    _w, x, y, _z = quat
     zz = 1 - 2 * (x * x + y * y)
     return float(np.arccos(np.clip(zz, -1.0, 1.0)))
