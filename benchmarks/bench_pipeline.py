@@ -21,7 +21,7 @@ from orca.core.types import OrcaJointPositions
 from orca.pipeline.component import ComponentConfig, Inputs, RunContext, Sink, Source
 from orca.pipeline.graph import build_graph
 from orca.pipeline.scheduler import Scheduler
-from _machine import machine, smoke_banner  # noqa: E402 - benchmarks/ is on sys.path when run as a script
+from _machine import machine, smoke_banner  # benchmarks/ is on sys.path when run as a script
 
 
 class TrivialSource(Source):

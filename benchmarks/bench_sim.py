@@ -33,7 +33,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 
 import numpy as np  # noqa: E402
-from _machine import machine, smoke_banner  # noqa: E402 - benchmarks/ is on sys.path when run as a script
+from _machine import machine, smoke_banner  # benchmarks/ is on sys.path when run as a script
 
 warnings.filterwarnings("ignore")
 

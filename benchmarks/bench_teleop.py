@@ -32,7 +32,7 @@ from orca.core.types import HandFrame, OrcaJointPositions
 from orca.pipeline.component import ComponentConfig, Inputs, Retargeter
 from orca.pipeline.registry import register
 from orca.sinks.mock import MockSink
-from _machine import machine as _machine  # noqa: E402 - benchmarks/ is on sys.path when run as a script
+from _machine import machine as _machine  # benchmarks/ is on sys.path when run as a script
 from _machine import smoke_banner  # noqa: E402
 
 

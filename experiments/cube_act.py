@@ -28,6 +28,10 @@ import platform
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from orca.learn.evaluate import EvalReport
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 REPO = Path(__file__).resolve().parents[1]
@@ -234,7 +238,7 @@ class HoldStill:
         return self.pose
 
 
-def hold_baseline(episodes: int, episode_s: float, seed: int):  # noqa: ANN201 - EvalReport
+def hold_baseline(episodes: int, episode_s: float, seed: int) -> EvalReport:
     """``HoldStill`` through the same sink (sim, the cube task, 30 fps) and seeds as the policy's evaluation."""
     from orca.config import compose, load_hand, to_dict
     from orca.learn.evaluate import evaluate

@@ -1,5 +1,6 @@
 """The CLI as a user meets it: help, list, config, runs, and bad input (one line, exit code 2, no traceback)."""
 
+import ast
 import subprocess
 import sys
 
@@ -43,7 +44,7 @@ def test_every_command_help_is_light():
     cmds, codes, heavy = r.stdout.strip().splitlines()
     for cmd in ("run", "list", "config", "doctor", "calibrate", "tension", "stress", "emulate", "quest", "publish"):
         assert f"'{cmd}'" in cmds, cmds
-    assert set(eval(codes).values()) == {0}, codes  # noqa: S307 - our own repr
+    assert set(ast.literal_eval(codes).values()) == {0}, codes
     assert heavy == "[]", heavy + r.stderr
 
 

@@ -26,9 +26,10 @@ import copy
 import math
 import time
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -36,6 +37,9 @@ from orca.core.joints import JOINT_INDEX, JOINT_NAMES
 from orca.errors import OrcaError
 from orca.hardware.calibration_store import CalibrationData, CalibrationFileError, progress_path
 from orca.hardware.link import PortLostError
+
+if TYPE_CHECKING:
+    from orca.hardware.hand import OrcaHand
 
 TWO_PI = 2 * math.pi
 
@@ -221,7 +225,7 @@ def _drive(
 
 
 def calibrate_hand(
-    hand,  # noqa: ANN001 - an OrcaHand
+    hand: OrcaHand,
     *,
     force: bool = False,
     joints: list[str] | None = None,
@@ -349,7 +353,7 @@ def _check_feetech_offsets(hand, data: CalibrationData) -> None:  # noqa: ANN001
             data.steps_done = [s.step for s in seq if s.step in data.steps_done and j not in s.joints]
 
 
-def _run_step(hand, data: CalibrationData, todo: dict[str, str], n: int, total: int, notify: Progress,  # noqa: ANN001
+def _run_step(hand, data: CalibrationData, todo: Mapping[str, str], n: int, total: int, notify: Progress,  # noqa: ANN001
               release_s: float, work: Path) -> None:  # fmt: skip
     model = hand.model
     p = model.calibration

@@ -13,12 +13,16 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from orca.core.joints import JOINT_NAMES
 from orca.errors import OrcaError
 from orca.hardware.link import PortLostError
+
+if TYPE_CHECKING:
+    from orca.hardware.hand import OrcaHand
 
 
 @dataclass
@@ -38,7 +42,7 @@ class StressReport:
 
 
 def stress_test(
-    hand,  # noqa: ANN001 - an OrcaHand (connected, calibrated)
+    hand: OrcaHand,  # connected, calibrated
     *,
     cycles: int = 10,
     move_s: float = 1.0,

@@ -16,12 +16,16 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from orca.core.joints import JOINT_NAMES
 from orca.errors import OrcaError
 from orca.hardware.link import PortLostError
+
+if TYPE_CHECKING:
+    from orca.hardware.hand import OrcaHand
 
 
 @dataclass(frozen=True)
@@ -96,7 +100,7 @@ def _wind(hand, ids: list[int], direction: int, *, step: float, period: float, w
 
 
 def tension_hand(
-    hand,  # noqa: ANN001 - an OrcaHand
+    hand: OrcaHand,
     *,
     prompt: Callable[[str], object] | None = None,
     progress: Callable[[TensionEvent], None] | None = None,

@@ -13,13 +13,17 @@ images when ``cameras`` lists any.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pydantic import Field
 
 from orca.core.types import HandFrame, Image, Observation, OrcaJointPositions
 from orca.pipeline.component import ComponentConfig, Inputs, Port, RunContext, Sink
 from orca.pipeline.registry import register
+
+if TYPE_CHECKING:
+    from orca.arm.envs.base import ArmTaskEnv
+    from orca.core.joints import Side
 
 
 class ArmSinkConfig(ComponentConfig):
@@ -74,7 +78,7 @@ class ArmSink(Sink):
         h = self.config.height or int(task.get("camera_height") or 240)
         return w, h
 
-    def _task_env(self):  # noqa: ANN202 - ArmTaskEnv | None
+    def _task_env(self) -> ArmTaskEnv | None:
         """The arm task named by the ``task`` group (``task=panda_stack``), whose scene the platform then runs in."""
         import importlib
 
@@ -143,7 +147,7 @@ class ArmSink(Sink):
         return {"observation": obs, **obs.images}
 
     @property
-    def hand_side(self):  # noqa: ANN201 - Side
+    def hand_side(self) -> Side:
         return self.options.hand_side or (self.ctx.hand.side if self.ctx.hand.side in self.platform.sides
                                           else self.teleop.hand_side)
 
@@ -193,14 +197,15 @@ class ArmSink(Sink):
 
     def stop(self) -> None:
         viewer, renderer = getattr(self, "_viewer", None), getattr(self, "_renderer", None)  # None if start failed
+        env = getattr(self, "env", None)
         if viewer is not None:
             viewer.close()
             self._viewer = None
         if renderer is not None:
             renderer.close()
             self._renderer = None
-        if getattr(self, "env", None) is not None:
-            self.env.close()
+        if env is not None:
+            env.close()
 
     def stats(self) -> dict[str, float]:
         out = {"commands": float(getattr(self, "commands", 0)), "frames": float(getattr(self, "frames", 0))}

@@ -260,7 +260,7 @@ class _Servicer:
     def __init__(self, server: HandStreamServer) -> None:
         self.s = server
 
-    def Stream(self, request_iterator: Iterator[Any], context: Any) -> Iterator[Any]:  # noqa: N802 - the proto's name
+    def Stream(self, request_iterator: Iterator[Any], context: Any) -> Iterator[Any]:  # (the proto's method name)
         import grpc
 
         s, pb = self.s, _pb()

@@ -104,7 +104,7 @@ class LogTap:
         self._n = 0
 
         class _Handler(logging.Handler):
-            def emit(inner, record: logging.LogRecord) -> None:  # noqa: N805 - the enclosing self is the tap
+            def emit(inner, record: logging.LogRecord) -> None:  # `inner`: the enclosing self is the tap
                 self._n += 1
                 level = record.levelname.lower()
                 worker_ref.put(f"\0log{self._n}", (level, record.getMessage(), record.name), record.created)
