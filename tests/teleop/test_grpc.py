@@ -148,8 +148,10 @@ def test_generated_code_matches_the_proto(tmp_path):
     for name in ("hand_stream_pb2.py", "hand_stream_pb2_grpc.py"):
         fresh = (tmp_path / "orca/teleop/proto" / name).read_text()
         shipped = (ROOT / "orca/teleop/proto" / name).read_text()
-        strip = lambda s: [ln for ln in s.splitlines() if "Protobuf Python Version" not in ln and "GRPC_GENERATED_VERSION" not in ln]  # noqa: E731
-        assert strip(fresh) == strip(shipped), f"{name} is stale: regenerate it (see orca/teleop/link.py)"
+        versions = ("Protobuf Python Version", "GRPC_GENERATED_VERSION")  # the generator's own version stamps
+        fresh_lines = [ln for ln in fresh.splitlines() if not any(v in ln for v in versions)]
+        shipped_lines = [ln for ln in shipped.splitlines() if not any(v in ln for v in versions)]
+        assert fresh_lines == shipped_lines, f"{name} is stale: regenerate it (see orca/teleop/link.py)"
 
 
 @pytest.mark.slow
