@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import datetime
+import functools
 import os
 import platform
 import statistics
@@ -33,7 +34,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 
 import numpy as np  # noqa: E402
-from _machine import machine, smoke_banner  # noqa: E402 - benchmarks/ is on sys.path when run as a script
+from _machine import machine, smoke_banner  # benchmarks/ is on sys.path when run as a script
 
 warnings.filterwarnings("ignore")
 
@@ -41,13 +42,13 @@ PEER_ID = "OrcaHandRight-v0"
 
 
 def versions() -> str:
-    from importlib.metadata import version
+    from importlib.metadata import PackageNotFoundError, version
 
     out = []
     for pkg in ("mujoco", "gymnasium", "orca-sim", "numpy"):
         try:
             out.append(f"{pkg} {version(pkg)}")
-        except Exception:
+        except PackageNotFoundError:
             out.append(f"{pkg} ?")
     return ", ".join(out)
 
@@ -202,8 +203,8 @@ def bench_vector(n: int, rounds: int, nums: tuple[int, ...] = (1, 2, 4, 8), min_
     for mode in ("sync", "async"):
         for num in nums:
             steps = max(min_steps, n // num)
-            res = interleave({"ours": lambda: _vector_throughput(_ours_hand, num, mode, steps, warmup),
-                              "peer": lambda: _vector_throughput(make_peer, num, mode, steps, warmup)},
+            res = interleave({"ours": functools.partial(_vector_throughput, _ours_hand, num, mode, steps, warmup),
+                              "peer": functools.partial(_vector_throughput, make_peer, num, mode, steps, warmup)},
                              rounds)  # fmt: skip
             rows.append((mode, num, statistics.median(res["ours"]), statistics.median(res["peer"]),
                          ratio(res["ours"], res["peer"])))  # fmt: skip

@@ -10,7 +10,7 @@ from __future__ import annotations
 import difflib
 import re
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import Any, cast
 
 from orca.errors import ConfigError
 
@@ -92,7 +92,7 @@ def compose(overrides: Sequence[str] = (), config_name: str = "config") -> Any:
     try:
         with initialize_config_dir(config_dir=str(conf_dir()), version_base=None, job_name="orca"):
             cfg = hydra_compose(config_name=config_name, overrides=overrides)
-    except Exception as e:  # hydra raises several types; all become one line
+    except Exception as e:  # noqa: BLE001 - hydra raises several types; all become one line
         raise ConfigError(translate_hydra_error(e, overrides)) from None
     finally:
         GlobalHydra.instance().clear()
@@ -201,7 +201,7 @@ def to_dict(node: Any) -> dict[str, Any]:
     if isinstance(node, DictConfig):
         out = OmegaConf.to_container(node, resolve=True)
         assert isinstance(out, dict)
-        return out
+        return cast(dict[str, Any], out)  # a config node's keys are names
     if isinstance(node, Mapping):
         return dict(node)
     raise ConfigError(f"expected a mapping, got {type(node).__name__}")

@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from orca.arm.platforms import ArmMount, Platform, platforms
 from orca.arm.spec import ArmSpec, Quat, quat_to_matrix
@@ -240,11 +241,11 @@ def _scene(root: mjcf.RootElement, platform: Platform) -> None:
                            fovy=45)
 
 
-def look_at(pos: np.ndarray, target: np.ndarray, up: np.ndarray = np.array([0.0, 0.0, 1.0])) -> np.ndarray:
+def look_at(pos: np.ndarray, target: np.ndarray, up: npt.ArrayLike = (0.0, 0.0, 1.0)) -> np.ndarray:
     """MuJoCo camera ``xyaxes`` for a camera at ``pos`` looking at ``target`` (cameras look along their −z)."""
     z = pos - target
     z = z / np.linalg.norm(z)
-    x = np.cross(up, z)
+    x = np.cross(np.asarray(up, dtype=np.float64), z)
     if np.linalg.norm(x) < 1e-9:  # looking straight down: keep image-up along +x (forward)
         x = np.cross(np.array([1.0, 0.0, 0.0]), z)
     x = x / np.linalg.norm(x)
@@ -487,8 +488,8 @@ def _append_hand_urdf(
     """Copy the hand URDF's links and joints in under ``<side>_hand/``, meshes re-pointed relative to ``out_dir``."""
     hand = ET.parse(path).getroot()
     prefix = mount.hand_prefix + "/"
-    links = {el.get("name") for el in hand.findall("link")}
-    children = {el.find("child").get("link") for el in hand.findall("joint")}  # type: ignore[union-attr]
+    links = {el.attrib["name"] for el in hand.findall("link")}
+    children = {c.attrib["link"] for el in hand.findall("joint") if (c := el.find("child")) is not None}
     roots = sorted(links - children)
     if len(roots) != 1:
         raise RuntimeError(f"{path}: expected one root link, found {roots}")

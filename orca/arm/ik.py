@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict, Field
 
 
@@ -72,7 +73,7 @@ class DLSIK:
         site: str,
         joints: Sequence[str],
         config: IKConfig | None = None,
-        rest: Sequence[float] | None = None,
+        rest: npt.ArrayLike | None = None,
     ) -> None:
         import mujoco
 
@@ -197,7 +198,7 @@ class DLSIK:
         mj, cfg = self._mj, self.config
         z = cfg.nullspace_gain * (self.rest - q) if cfg.nullspace_gain > 0 else None
         active = None
-        dq = np.zeros(self.dof)
+        dq: np.ndarray = np.zeros(self.dof)
         m = j.shape[0]
         chol, sol = self._chol[m], self._sol[m]
         for _ in range(3):

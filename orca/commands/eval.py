@@ -21,9 +21,9 @@ def register(app: typer.Typer) -> None:
         if workers.workers > 1 or workers.launcher != "local":
             from orca.learn.sharded_eval import eval_sharded
 
-            report, out = eval_sharded(overrides, workers, echo=lambda m: typer.echo(m, err=True))
+            _report, out = eval_sharded(overrides, workers, echo=lambda m: typer.echo(m, err=True))
         else:
             from orca.learn.evaluate import run_eval
 
-            report, out = run_eval(overrides, echo=lambda m: typer.echo(m, err=True))
+            _report, out = run_eval(overrides, echo=lambda m: typer.echo(m, err=True))
         typer.echo(str(out / "report.json"))

@@ -65,7 +65,7 @@ def _error_names(family: str, bits: int) -> str:
         names = {ct.DXL_HW_VOLTAGE: "input voltage", ct.DXL_HW_OVERHEAT: "overheating", ct.DXL_HW_ENCODER: "encoder",
                  ct.DXL_HW_SHOCK: "electrical shock", ct.DXL_HW_OVERLOAD: "overload"}  # fmt: skip
     else:
-        from orca.hardware.protocol.feetech import ERROR_NAMES as names  # type: ignore[assignment]
+        from orca.hardware.protocol.feetech import ERROR_NAMES as names
     return ", ".join(n for b, n in names.items() if bits & b) or f"0x{bits:02x}"
 
 
@@ -128,7 +128,7 @@ def diagnose(
         expected = dict(zip(model.motor_ids, JOINT_NAMES, strict=True))
         answering: dict[int, tuple[int, int]] = {}
         for i in sorted(set(scan_ids) | set(expected)):
-            r = bus.ping(i, retries=0 if i not in expected else 1)  # type: ignore[attr-defined]
+            r = bus.ping(i, retries=0 if i not in expected else 1)
             if r is not None:
                 answering[i] = r
         missing = [i for i in expected if i not in answering]
@@ -258,7 +258,7 @@ def render(rep: DoctorReport) -> str:
             d = "-" if m.return_delay_us is None else f"{m.return_delay_us:.0f}"
             tq = "-" if m.torque is None else ("on" if m.torque else "off")
             lines.append(f"{m.motor_id:>3} {m.joint:<11} {m.model:<13} {m.firmware if m.firmware is not None else '-':>3} "
-                         f"{t:>4} {v:>5} {d:>8} {tq:>6} {('0x%02x' % m.hardware_error) if m.hardware_error else '-':>6}")  # fmt: skip
+                         f"{t:>4} {v:>5} {d:>8} {tq:>6} {f'0x{m.hardware_error:02x}' if m.hardware_error else '-':>6}")  # fmt: skip
     mark = {"ok": "ok  ", "warn": "WARN", "error": "FAIL"}
     for f in rep.findings:
         lines.append(f"[{mark[f.level]}] {f.message}")

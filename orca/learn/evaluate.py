@@ -234,7 +234,7 @@ class EvalSettings:
         fields.update({f"eval.{k}": k for k in ("episodes", "episode_s", "seed", "hold_s", "video", "output_dir",
                                                  "first")})  # fmt: skip
         for ov in overrides:
-            key, sep, value = ov.partition("=")
+            key, _sep, value = ov.partition("=")
             if key.startswith(("policy.", "eval.")):
                 if key not in fields:
                     import difflib
@@ -275,6 +275,7 @@ def run_eval(overrides: Sequence[str], *, echo: Callable[[str], None] = print) -
     keys = [o.lstrip("+~").partition("=")[0] for o in rest]
     if "task" not in keys:
         raise OrcaError("orca eval needs a task: add task=<name> (e.g. task=cube)")
+    assert settings.path is not None  # split() refuses a missing one
     policy = LeRobotPolicyAdapter.from_pretrained(
         settings.path, device=settings.device, dataset_root=settings.dataset_root
     )

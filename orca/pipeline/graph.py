@@ -79,8 +79,8 @@ def build_graph(
     wiring = dict(wiring or {})
     for dst_spec, src_spec in wiring.items():
         for spec in (dst_spec, src_spec):
-            node, _, port = spec.partition(".")
-            if node not in nodes or not port:
+            node, _, port_name = spec.partition(".")
+            if node not in nodes or not port_name:
                 raise GraphError(
                     f"pipeline.wiring entry '{dst_spec}: {src_spec}' names '{spec}', which is not a node.port; "
                     f"nodes are {', '.join(nodes)}"
@@ -130,7 +130,7 @@ def build_graph(
 
     order = _topological_order(nodes, edges)
     if rate_hz is not None:
-        for name, comp in nodes.items():
+        for comp in nodes.values():
             r = getattr(comp.config, "rate_hz", None)
             if r is not None and r > rate_hz + 1e-9:
                 raise GraphError(

@@ -85,7 +85,7 @@ class RealSink(HandSink):
             self._close_cameras()
             raise
         try:
-            hand._require_map()  # type: ignore[attr-defined] - refuse to stiffen an uncalibrated hand
+            hand._require_map()  # type: ignore[attr-defined]  # refuse to stiffen an uncalibrated hand
             if self.config.max_current_ma is not None:
                 hand.set_max_current(self.config.max_current_ma)  # type: ignore[attr-defined]
             hand.enable_torque()
@@ -131,7 +131,7 @@ class RealSink(HandSink):
             self.commands += 1
         elif self.watchdog.expired():
             self.hand.hold()
-        state = self.hand.command(cmd, overlap=self.config.overlap_bus)  # type: ignore[attr-defined] - goals + read in one write
+        state = self.hand.command(cmd, overlap=self.config.overlap_bus)  # type: ignore[attr-defined]  # goals + read in one write
         images = {cam.name: cam.latest() for cam in self.cameras}  # the newest frame of each camera
         out: dict[str, Any] = dict(images)
         out["observation"] = Observation(state=state, action=self.last_command, time=t,
@@ -155,7 +155,7 @@ class RealSink(HandSink):
         out = super().stats()
         hand = getattr(self, "hand", None)
         if hand is not None:
-            out.update(hand.stats())  # type: ignore[attr-defined]
+            out.update(hand.stats())
         wd = getattr(self, "watchdog", None)
         if wd is not None:
             out["watchdog_trips"] = float(wd.trips)

@@ -23,6 +23,7 @@ import threading
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -114,10 +115,11 @@ def frame_from_proto(msg, *, source_time: float, receive_time: float, source: st
     wrist = None
     if msg.HasField("wrist_pose"):
         w = msg.wrist_pose
-        wrist = Pose(position=[w.px, w.py, w.pz], quaternion=[w.qw, w.qx, w.qy, w.qz], frame=w.frame or "operator")
+        wrist = Pose(position=np.array([w.px, w.py, w.pz]), quaternion=np.array([w.qw, w.qx, w.qy, w.qz]),
+                     frame=w.frame or "operator")
     return HandFrame(
         landmarks=lm.reshape(21, 3),
-        handedness=msg.handedness,  # type: ignore[arg-type]
+        handedness=msg.handedness,
         source_time=source_time,
         receive_time=receive_time,
         wrist_pose=wrist,
@@ -258,7 +260,7 @@ class _Servicer:
     def __init__(self, server: HandStreamServer) -> None:
         self.s = server
 
-    def Stream(self, request_iterator, context):  # noqa: N802 - the name the proto gives it
+    def Stream(self, request_iterator: Iterator[Any], context: Any) -> Iterator[Any]:  # (the proto's method name)
         import grpc
 
         s, pb = self.s, _pb()

@@ -118,7 +118,7 @@ class Emulator:
         time_scale: float = 1.0,
         precise_timing: bool = False,
         seed: int = 0,
-        physics: dict[str, float] | None = None,
+        physics: dict[str, Any] | None = None,
         reboot_s: float = 0.3,
     ) -> None:
         if family not in ("dynamixel", "feetech"):
@@ -492,8 +492,8 @@ def _fine_timer_slack() -> None:
 
         libc = ctypes.CDLL(None, use_errno=True)
         libc.prctl(29, 1, 0, 0, 0)  # PR_SET_TIMERSLACK
-    except Exception:
-        pass
+    except (OSError, AttributeError):
+        pass  # not Linux (no libc, or no prctl): the default slack only blurs the emulated wire timing
 
 
 __all__ = ["Emulator", "EmulatorStats", "MotorSpec", "specs_from_hand"]
