@@ -36,7 +36,7 @@ class MockOrcaHand(BaseHand):
         self.commands_sent = 0
         self._calibration: Any = None
         self._mode = "current_based_position"
-        self._max_current = np.full(len(JOINT_NAMES), float(self.model.max_current_ma))
+        self._max_current: np.ndarray = np.full(len(JOINT_NAMES), float(self.model.max_current_ma))
 
     def _connect(self) -> None:
         self._last = time.monotonic()

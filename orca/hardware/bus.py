@@ -169,10 +169,6 @@ class Bus(abc.ABC):
         """WRITE ``data`` at ``address``; False when (with ``ack``) the motor did not answer."""
 
     @abc.abstractmethod
-    def fast_sync_read(self, ids: Sequence[int], address: int, length: int, *, prefix: bytes = b"") -> SyncResult:
-        """The family's fastest group read of one register block (SYNC_READ where it has nothing faster)."""
-
-    @abc.abstractmethod
     def sync_write(self, address: int, length: int, data: Mapping[int, bytes]) -> None:
         """SYNC_WRITE the same register on many motors (no reply)."""
 

@@ -97,15 +97,15 @@ def join_reports(shard_dirs: Sequence[Path], out: Path) -> EvalReport:
             raise OrcaError(f"{path}: the shard's report is missing or unreadable ({e}): run the command again") from None
         head = head or data
         for ep in data["per_episode"]:
-            e = EpisodeResult(**ep)
-            if e.video:
-                src = Path(e.video)
+            result = EpisodeResult(**ep)
+            if result.video:
+                src = Path(result.video)
                 dst = out / src.name
                 out.mkdir(parents=True, exist_ok=True)
                 if src.exists():
                     src.replace(dst)
-                e.video = str(dst)
-            episodes.append(e)
+                result.video = str(dst)
+            episodes.append(result)
     if head is None:
         raise OrcaError("no shard reports to join")
     episodes.sort(key=lambda e: e.index)

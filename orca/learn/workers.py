@@ -248,7 +248,7 @@ def _run_ray(jobs: list[Job], settings: WorkerSettings, echo: Callable[[str], No
     try:
         task = ray.remote(num_cpus=num_cpus, num_gpus=num_gpus, max_retries=0)(run_logged)
         t0 = time.perf_counter()
-        refs = {task.remote(j.argv, str(j.log), checkout()): j for j in jobs}
+        refs = {task.remote(j.argv, str(j.log), checkout()): j for j in jobs}  # type: ignore[call-arg]  # ray's stubs lose the arity of a decorated function
         results: dict[str, JobResult] = {}
         pending = list(refs)
         while pending:

@@ -359,7 +359,7 @@ def _inertia(trimesh, parts: list, mass: float) -> tuple[list[float], list[list[
     vols_a = np.array(vols)
     masses = mass * vols_a / vols_a.sum()
     com = (masses[:, None] * np.array(coms)).sum(axis=0) / mass
-    inertia = np.zeros((3, 3))
+    inertia: np.ndarray = np.zeros((3, 3))
     for m, c, i_unit in zip(masses, coms, inertias, strict=True):
         d = c - com
         inertia += m * i_unit + m * (float(d @ d) * np.eye(3) - np.outer(d, d))

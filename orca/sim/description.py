@@ -495,7 +495,7 @@ def cad_data() -> dict:
 
 
 def _cad_geoms(link: Link, entry: dict) -> tuple[Geom, ...]:
-    geoms: list[Geom] = [Geom("mesh", np.eye(4), (), tuple(v["rgba"]), mesh=v["file"]) for v in entry["visual"]]  # type: ignore[arg-type]
+    geoms: list[Geom] = [Geom("mesh", np.eye(4), (), tuple(v["rgba"]), mesh=v["file"]) for v in entry["visual"]]
     geoms += [replace(g, visible=False, cset="legacy") for g in link.collision]
     for p in entry["primitive"]:
         if p["kind"] == "capsule":

@@ -69,7 +69,7 @@ class SimOrcaHand(BaseHand):
         self._renderers: dict[tuple[int, int], Any] = {}
         self._carry = 0.0
         self._mode = "current_based_position"
-        self._effort = np.ones(len(JOINT_NAMES))  # fraction of the force range each servo may use
+        self._effort: np.ndarray = np.ones(len(JOINT_NAMES))  # fraction of the force range each servo may use
         self._motor_torque = np.ones(len(JOINT_NAMES), dtype=bool)
         self._force_range: np.ndarray | None = None
         self._temp_c: np.ndarray | None = None
@@ -299,7 +299,7 @@ class SimOrcaHand(BaseHand):
         log.info("SimOrcaHand.tension(): simulated joints have no tendons to tension; nothing done")
         return None
 
-    def init_joints(self, move_to_neutral: bool = True, force_calibrate: bool = False) -> None:  # type: ignore[override]
+    def init_joints(self, move_to_neutral: bool = True, force_calibrate: bool = False) -> None:
         """Connect, (no calibration needed, even when forced), torque on, then neutral."""
         if force_calibrate:
             self.calibrate()

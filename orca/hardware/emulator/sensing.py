@@ -309,7 +309,7 @@ class SensingBoard:
             pass  # nobody reads (the port is closed or the host is slow): the board drops the frame, as on USB
 
     def _at_my_baud(self) -> bool:
-        baud = _host_baud(self._master) if self._master is not None else None  # type: ignore[arg-type]
+        baud = _host_baud(self._master) if self._master is not None else None
         self.host_baud = baud
         return baud is None or baud == self.baudrate
 
@@ -322,7 +322,7 @@ class SensingBoard:
             wait = max(0.0, min(next_enc if self.has_encoders else now + 0.01,
                                 next_tac if self.has_tactile else now + 0.01) - now)  # fmt: skip
             try:
-                r, _, _ = select.select([self._master], [], [], min(wait, 0.01))
+                r, _, _ = select.select([-1 if self._master is None else self._master], [], [], min(wait, 0.01))
             except (OSError, ValueError):
                 return
             if r:

@@ -48,8 +48,8 @@ class JointTrim:
     def __init__(self, active: np.ndarray | None = None) -> None:
         self.kp, self.ki, self.cmax = default_gains()
         self.active = np.ones(NUM_JOINTS, dtype=bool) if active is None else np.asarray(active, dtype=bool)
-        self.integral = np.zeros(NUM_JOINTS)
-        self.correction = np.zeros(NUM_JOINTS)
+        self.integral: np.ndarray = np.zeros(NUM_JOINTS)
+        self.correction: np.ndarray = np.zeros(NUM_JOINTS)
         self.hold_integral = False
 
     def set_gains(self, kp: float | np.ndarray | None = None, ki: float | np.ndarray | None = None,

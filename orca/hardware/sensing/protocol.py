@@ -371,7 +371,7 @@ def distal_module(slot: int) -> int:
 def _parity_table() -> np.ndarray:
     """Bit 15 that makes a 16-bit word's popcount even, for every 15-bit value (built once, 64 KiB)."""
     x = np.arange(1 << 15, dtype=np.uint32)
-    ones = np.zeros_like(x)
+    ones: np.ndarray = np.zeros_like(x)
     for k in range(15):
         ones += (x >> k) & 1
     return (ones & 1).astype(np.uint16)
