@@ -158,10 +158,15 @@ _TACTILE = {
 def _tactile_to(v: Tactile, t: float) -> dict[str, Any]:
     return {
         "timestamp": _stamp(t),
-        "fingers": [{"finger": f, **{a: float(x) for a, x in zip(TACTILE_AXES, row, strict=True)}}
-                    for f, row in v.as_dict().items()],  # fmt: skip
-        "saturated": sorted(v.saturated), "seq": v.seq, "time": v.time, "source": v.source,
-    }  # fmt: skip
+        "fingers": [
+            {"finger": f, **{a: float(x) for a, x in zip(TACTILE_AXES, row, strict=True)}}
+            for f, row in v.as_dict().items()
+        ],
+        "saturated": sorted(v.saturated),
+        "seq": v.seq,
+        "time": v.time,
+        "source": v.source,
+    }
 
 
 def _tactile_from(d: dict[str, Any]) -> Tactile:

@@ -37,7 +37,7 @@ def add_fingertip_sensors(spec: Any) -> None:
     for finger in FINGERS:
         try:
             tip = spec.site(TIP_SITES[finger])
-        except Exception:
+        except Exception:  # noqa: BLE001 - MjSpec.site raises different types across mujoco versions for a missing name
             tip = None
         if tip is None:
             raise OrcaError(f"the scene has no site '{TIP_SITES[finger]}': hand models must name their fingertip sites")

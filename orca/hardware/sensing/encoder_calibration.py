@@ -91,7 +91,7 @@ class EncoderCalibration:
                 raise ValueError(f"format {doc.get('format')} (this orca reads {FORMAT})")
         except FileNotFoundError:
             raise
-        except Exception as e:
+        except Exception as e:  # noqa: BLE001 - any malformed file (YAML, keys, values) gets the same one-line error
             raise EncoderCalibrationError(
                 f"the encoder anchors in {path} cannot be read ({type(e).__name__}: {e}): delete the file and "
                 "re-anchor with hand.anchor_encoders() (OrcaHandTouch)"

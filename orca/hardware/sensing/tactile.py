@@ -124,7 +124,7 @@ class TactileClient:
         with self._lock:
             fingers, counts = list(self.fingers), dict(self.taxel_counts)
         try:
-            err, data = p.auto_payload(frame)
+            _err, data = p.auto_payload(frame)
             res, tax = p.decode_tactile_payload(data, fingers, counts, resultant=self.resultant, taxels=self.taxels)
         except p.FrameError:
             with self._lock:

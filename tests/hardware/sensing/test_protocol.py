@@ -53,7 +53,7 @@ def test_tactile_frame_layout_per_finger_resultant_then_taxels():
     assert data[12:18] == bytes.fromhex("00 00 fb ff 21 00")  # index: fy -0.5 N sign-extended, fz 3.3 N
     frame = p.auto_frame(p.AUTO_TACTILE, data)
     assert frame[:5] == bytes.fromhex("aa 56 00") + (len(data) + 1).to_bytes(2, "little") and frame[5] == 0
-    err, back = p.auto_payload(frame)
+    _err, back = p.auto_payload(frame)
     res, tax = p.decode_tactile_payload(back, fingers, counts, resultant=True, taxels=True)
     np.testing.assert_allclose(res["index"], [0.0, -0.5, 3.3])
     np.testing.assert_allclose(tax["thumb"], taxels["thumb"])

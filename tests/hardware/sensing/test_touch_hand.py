@@ -195,7 +195,7 @@ def test_full_hand_shares_one_port_and_an_unprovisioned_board_is_probed(sensing_
 def test_declared_but_silent_encoders_are_named(sensing_rig):
     from orca.hardware.sensing.detect import detect_sensing
 
-    emu, board, path = sensing_rig("full")
+    emu, board, _path = sensing_rig("full")
     board.has_encoders = False
     found = detect_sensing([board.port])
     assert found.variant == "full" and found.missing == ("encoders",)
