@@ -27,6 +27,7 @@ import numpy as np
 from orca.errors import OrcaError
 from orca.sim.envs._register import register_pipeline_envs
 from orca.sim.envs.base import OrcaSimEnv
+from orca.sim.envs.cube_terms import CubeTerms, cradle_pose, cube_observation, cube_rest_position
 
 
 def _quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -54,8 +55,6 @@ class OrcaHandRightCubeOrientation(OrcaSimEnv):
     })  # fmt: skip
 
     def _setup(self) -> None:
-        from orca.sim.scenes import CUBE_EDGE, palm_world
-
         mj = self._mj
         self._cube_body = mj.mj_name2id(self.model, mj.mjtObj.mjOBJ_BODY, "cube")
         joint = mj.mj_name2id(self.model, mj.mjtObj.mjOBJ_JOINT, "cube")
@@ -65,27 +64,17 @@ class OrcaHandRightCubeOrientation(OrcaSimEnv):
             raise OrcaError(f"scene '{self.scene}' must hold the hand (first, 17 joints) and the cube only (nq 24)")
         self._cube_qpos = int(self.model.jnt_qposadr[joint])
         self._cube_qvel = int(self.model.jnt_dofadr[joint])
-        self._cube_rest = palm_world(self.task.side) + np.array([0.0, 0.0, 0.012 + CUBE_EDGE / 2 + 0.002])
-        self._cos_success = math.cos(self.task.success_angle)
-        r = self.task.reward
-        self._w_align, self._w_height, self._w_drop = r.alignment, r.height, r.drop
-        self._span = r.height_span_m
-        self._drop_z = self.task.drop_height_m
+        self._cube_rest = cube_rest_position(self.task.side)
+        self.terms = CubeTerms.of(self.task)  # shared with the batched env (orca.sim.batched.cube)
+        self._cos_success = self.terms.cos_success
+        self._drop_z = self.terms.drop_z
         self._xmat = self.data.xmat[self._cube_body]
         self._xpos = self.data.xpos[self._cube_body]
 
     # --- reset -----------------------------------------------------------------------------------------------
     def nominal_hand_pose(self) -> np.ndarray:
         """A cradle: palm level (the mount reference wrist angle), fingers a little curled, thumb out of the way."""
-        from orca.core.joints import JOINT_INDEX
-        from orca.sim.scenes import LEVEL_WRIST
-
-        q = np.asarray(self.hand_model.neutral, dtype=np.float64).copy()
-        q[JOINT_INDEX["wrist"]] = LEVEL_WRIST
-        for finger in ("index", "middle", "ring", "pinky"):
-            q[JOINT_INDEX[f"{finger}_mcp"]] = math.radians(20)
-            q[JOINT_INDEX[f"{finger}_pip"]] = math.radians(25)
-        return np.clip(q, self._lo64, self._hi64)
+        return cradle_pose(self.hand_model.neutral, self._lo64, self._hi64)
 
     def nominal_reset_options(self) -> dict[str, Any]:
         """Options for a reset with nothing random: cradle pose, cube centred on the palm, red face straight down."""
@@ -159,9 +148,7 @@ class OrcaHandRightCubeOrientation(OrcaSimEnv):
         return np.array((x[2], x[5], x[8]))
 
     def _obs(self) -> np.ndarray:
-        d = self.data
-        x = self._xmat  # row-major 3x3: the red normal (local +z) is the third column, x[2::3]; its z is x[8]
-        return np.concatenate((d.qpos, d.qvel, x[2::3], x[8:9]))
+        return cube_observation(self.data.qpos, self.data.qvel, self._xmat)
 
     def evaluate(self) -> dict[str, float | bool]:
         """Alignment, angle (rad), height, success and drop of the current state (used by step and tests)."""
@@ -176,8 +163,7 @@ class OrcaHandRightCubeOrientation(OrcaSimEnv):
         }
 
     def reward_of(self, alignment: float, z: float, dropped: bool) -> float:
-        height = min(max(z - self._drop_z, 0.0), self._span) / self._span
-        return self._w_align * (alignment + 1.0) + self._w_height * height - (self._w_drop if dropped else 0.0)
+        return float(self.terms.reward(alignment, z, dropped))
 
     def _reward_done(self) -> tuple[float, bool, dict[str, Any]]:
         e = self.evaluate()
