@@ -271,9 +271,14 @@ def run_eval(overrides: Sequence[str], *, echo: Callable[[str], None] = print) -
     keys = [o.lstrip("+~").partition("=")[0] for o in rest]
     if "task" not in keys:
         raise OrcaError("orca eval needs a task: add task=<name> (e.g. task=cube)")
-    policy = LeRobotPolicyAdapter.from_pretrained(
-        settings.path, device=settings.device, dataset_root=settings.dataset_root
-    )
+    from orca.learn.rl_policy import RLPolicyAdapter, policy_dir
+
+    if policy_dir(settings.path) is not None:  # an `orca train-rl` run: NumPy MLP on the sim's privileged state
+        policy: Any = RLPolicyAdapter.from_pretrained(settings.path)
+    else:
+        policy = LeRobotPolicyAdapter.from_pretrained(
+            settings.path, device=settings.device, dataset_root=settings.dataset_root
+        )
     contract: ObservationContract = policy.contract
     cfg_over = list(rest)
     if "sink" not in keys:
@@ -312,6 +317,9 @@ def run_eval(overrides: Sequence[str], *, echo: Callable[[str], None] = print) -
     )
     sink.start()
     try:
+        bind = getattr(policy, "bind", None)
+        if callable(bind):  # a policy that reads the simulator (RL on privileged state)
+            bind(sink, task)
         report = evaluate(
             policy, sink, episodes=settings.episodes, episode_s=settings.episode_s, seed=settings.seed, task=text,
             metrics=lambda obs: task_metrics(obs, task), resetter=episode_resetter(sink), hold_s=settings.hold_s,
