@@ -20,7 +20,7 @@ def test_help_lists_the_commands():
 def test_help_does_not_import_heavy_packages():
     code = (
         "import sys; from orca.cli import main, _load_plugins; _load_plugins(); "
-        "heavy = [m for m in ('torch', 'lerobot', 'mediapipe', 'mujoco', 'cv2', 'scipy', 'hydra') if m in sys.modules]; "
+        "heavy = [m for m in ('torch', 'lerobot', 'mediapipe', 'mujoco', 'cv2', 'scipy', 'hydra', 'jax', 'brax') if m in sys.modules]; "
         "print(heavy)"
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
@@ -35,7 +35,7 @@ def test_every_command_help_is_light():
         "codes = {}\n"
         "for c in cmds:\n"
         "    with contextlib.redirect_stdout(io.StringIO()): codes[c] = main([c, '--help'])\n"
-        "heavy = [m for m in ('torch', 'lerobot', 'mediapipe', 'mujoco', 'cv2', 'scipy', 'hydra', 'grpc', 'dm_control')"
+        "heavy = [m for m in ('torch', 'lerobot', 'mediapipe', 'mujoco', 'cv2', 'scipy', 'hydra', 'grpc', 'dm_control', 'jax', 'brax')"
         " if m in sys.modules]; "
         "print(sorted(cmds)); print(codes); print(heavy)"
     )

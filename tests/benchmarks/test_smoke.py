@@ -20,7 +20,7 @@ import pytest
 REPO = Path(__file__).resolve().parents[2]
 SCRIPTS = sorted((REPO / "benchmarks").glob("bench_*.py"))
 #: the ones that take more than ~10 s on 2 cores (lerobot/torch imports, emulator and env processes)
-SLOW = {"bench_record.py", "bench_retarget.py", "bench_sim.py", "bench_motors.py", "bench_teleop.py", "bench_noisy_bus.py"}
+SLOW = {"bench_mjx.py", "bench_record.py", "bench_retarget.py", "bench_sim.py", "bench_motors.py", "bench_teleop.py", "bench_noisy_bus.py"}
 SMOKE_NOTE = "SMOKE RUN (--smoke)"
 
 

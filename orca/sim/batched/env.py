@@ -138,16 +138,15 @@ class MjxSimEnv:
 
     # --- CPU <-> batched --------------------------------------------------------------------------------------
     def data_from_cpu(self, cpu_data: Any) -> Any:
-        """An MJX state equal to a CPU ``MjData`` (positions, velocities, controls, warm start, time)."""
-        mjx, jnp = self._mjx, self._jnp
-        data = mjx.make_data(self.mx)
-        f = data.qpos.dtype
-        data = data.replace(
-            qpos=jnp.asarray(cpu_data.qpos, dtype=f), qvel=jnp.asarray(cpu_data.qvel, dtype=f),
-            ctrl=jnp.asarray(cpu_data.ctrl, dtype=f), qacc_warmstart=jnp.asarray(cpu_data.qacc_warmstart, dtype=f),
-            time=jnp.asarray(cpu_data.time, dtype=f),
-        )  # fmt: skip
-        return mjx.forward(self.mx, data)
+        """The MJX copy of a CPU ``MjData``, derived quantities included (poses, contacts, warm start).
+
+        Leaves take :func:`mjx.make_data`'s dtypes (``put_data`` gives int32 contact ids where a step gives int64
+        under x64), so a jitted step sees one input structure and compiles once.
+        """
+        jax, jnp = self._jax, self._jnp
+        ref = self._mjx.make_data(self.mx)
+        return jax.tree_util.tree_map(lambda x, r: jnp.asarray(x, dtype=r.dtype),
+                                      self._mjx.put_data(self.mj_model, cpu_data), ref)  # fmt: skip
 
 
 class MjxHandRight(MjxSimEnv):
