@@ -1,6 +1,6 @@
 """Batched MJX cube env throughput (env steps/s, all envs together) against the CPU Gymnasium env, on this machine.
 
-    PYTHONPATH=. python benchmarks/bench_mjx.py            # full run: about 6 min on 2 cores (mostly jit compiles)
+    PYTHONPATH=. python benchmarks/bench_mjx.py            # full run: about 7 min on 2 cores (mostly jit compiles)
     PYTHONPATH=. python benchmarks/bench_mjx.py --smoke    # 2 envs, 2 steps through the same code (one compile)
     PYTHONPATH=. python benchmarks/bench_mjx.py --envs 1024 4096   # on a GPU: the batch sizes to time
 
