@@ -69,3 +69,24 @@ def test_batched_resets_follow_the_task_randomisation(batched):
     assert np.all(np.asarray(s.metrics["alignment"]) < -0.9)  # red face still down after settling
     assert not np.any(np.asarray(s.done))
     assert np.all(np.asarray(s.data.time) == 0.0)
+
+
+@pytest.mark.slow
+def test_batched_hand_env_follows_the_cpu_hand_env():
+    """``MjxHandRight`` (the hand alone, fingers colliding with each other) against ``OrcaHandRight-v1``."""
+    from orca.sim.batched import MjxHandRight
+
+    with jax.enable_x64(True):
+        env = MjxHandRight()
+        cpu = env.cpu
+        obs0, _ = cpu.reset(seed=1, options={"hand_noise_rad": 0.05})
+        state = env.state_from_data(env.data_from_cpu(cpu.data))
+        np.testing.assert_allclose(np.asarray(state.obs), obs0, atol=1e-12)
+        step = jax.jit(env.step)
+        fist = np.clip(cpu.nominal_hand_pose() + 1.0, cpu._lo64, cpu._hi64)  # drive towards a fist: finger contacts
+        for k in range(N_STEPS):
+            a = fist if k < N_STEPS // 2 else cpu.nominal_hand_pose()
+            obs, reward, terminated, _, _ = cpu.step(a)
+            state = step(state, a)
+            assert float(state.reward) == reward == 0.0 and not bool(state.done) and not terminated
+        np.testing.assert_allclose(np.asarray(state.obs)[:17], obs[:17], atol=QPOS_TOL)
