@@ -37,7 +37,9 @@ def test_settings_mistakes_are_one_line():
 
 @pytest.mark.slow
 def test_tiny_training_checkpoints_exports_and_resumes(tmp_path):
+    from brax.training.acme import running_statistics
     from brax.training.agents.ppo import checkpoint as ppo_checkpoint
+    from brax.training.agents.ppo import networks as ppo_networks
 
     from orca.learn.rl_policy import RLPolicy
     from orca.rl.train import newest_checkpoint, train_rl
@@ -52,7 +54,9 @@ def test_tiny_training_checkpoints_exports_and_resumes(tmp_path):
     assert (out / "curve.png").stat().st_size > 1000 and (out / "config.yaml").is_file()
 
     policy = RLPolicy(out)  # the NumPy export acts like brax's inference function on the same checkpoint
-    brax_policy = ppo_checkpoint.load_policy(ckpt, deterministic=True)
+    net = ppo_networks.make_ppo_networks(51, 17, preprocess_observations_fn=running_statistics.normalize,
+                                         policy_hidden_layer_sizes=(16,), value_hidden_layer_sizes=(16,))  # fmt: skip
+    brax_policy = ppo_networks.make_inference_fn(net)(tuple(ppo_checkpoint.load(ckpt)), deterministic=True)
     for obs in np.random.default_rng(0).normal(size=(3, 51)):
         want, _ = brax_policy(jax.numpy.asarray(obs, dtype=jax.numpy.float32), jax.random.PRNGKey(0))
         np.testing.assert_allclose(policy.action(obs), np.asarray(want), atol=1e-4)
