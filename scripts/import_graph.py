@@ -48,7 +48,7 @@ LAYERS: tuple[Layer, ...] = (
           ("orca.hardware", "orca.sim", "orca.arm", "orca.teleop")),
     Layer("bases", "bases the hand-tracking sources subclass", ("orca.tracking",)),
     Layer("components", "sources, retargeters, sinks, recorders, live views, learning",
-          ("orca.sources", "orca.retarget", "orca.sinks", "orca.record", "orca.viz", "orca.learn")),
+          ("orca.sources", "orca.retarget", "orca.sinks", "orca.record", "orca.viz", "orca.learn", "orca.rl")),
     Layer("runner", "run a composed config; list the components", ("orca.runner", "orca.catalog")),
     Layer("api", "the Python calls a script makes (teleop, publishers)", ("orca.api",)),
     Layer("cli", "the typer app and its command plugins", ("orca.cli", "orca.commands")),

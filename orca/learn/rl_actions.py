@@ -36,4 +36,5 @@ class ActionMap:
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> ActionMap:
-        return cls(*(np.asarray(d[k], dtype=np.float64) for k in ("nominal", "lower", "upper")), float(d["scale"]))
+        nominal, lower, upper = (np.asarray(d[k], dtype=np.float64) for k in ("nominal", "lower", "upper"))
+        return cls(nominal, lower, upper, float(d["scale"]))

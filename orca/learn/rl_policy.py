@@ -9,6 +9,8 @@ reference simulator.  The deterministic action is brax's: ``tanh`` of the Gaussi
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import json
 from collections.abc import Mapping
 from pathlib import Path
@@ -22,7 +24,7 @@ from orca.learn.rl_actions import ActionMap
 META_FILE = "orca_rl_policy.json"
 WEIGHTS_FILE = "weights.npz"
 
-_ACTIVATIONS = {
+_ACTIVATIONS: dict[str, Callable[[np.ndarray], np.ndarray]] = {
     "swish": lambda x: x / (1.0 + np.exp(-x)),
     "silu": lambda x: x / (1.0 + np.exp(-x)),
     "relu": lambda x: np.maximum(x, 0.0),
@@ -53,7 +55,7 @@ def export_policy(out: Path, params: Any, *, meta: Mapping[str, Any]) -> Path:
         arrays[f"b{i}"] = np.asarray(layers[n]["bias"], dtype=np.float64)
     out.mkdir(parents=True, exist_ok=True)
     tmp = out / (WEIGHTS_FILE + ".tmp.npz")
-    np.savez(tmp, **arrays)
+    np.savez(tmp, **arrays)  # type: ignore[arg-type]  # numpy's stub reads the first keyword as allow_pickle
     tmp.replace(out / WEIGHTS_FILE)
     (out / META_FILE).write_text(json.dumps({**meta, "layers": len(names)}, indent=2))
     return out

@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 
+from orca.core.joints import Side
 from orca.sim.tasks import TaskSpec
 
 
@@ -68,7 +69,7 @@ def cradle_pose(neutral: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np
     return np.clip(q, lower, upper)
 
 
-def cube_rest_position(side: str) -> np.ndarray:
+def cube_rest_position(side: Side) -> np.ndarray:
     """Where a reset puts the cube's centre (m, world): over the palm centre, 2 mm above resting on the pads."""
     from orca.sim.scenes import CUBE_EDGE, palm_world
 
