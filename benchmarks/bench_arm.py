@@ -29,10 +29,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 warnings.filterwarnings("ignore")
 
+from _machine import machine, smoke_banner  # noqa: E402 - benchmarks/ is on sys.path when run as a script
+
 import orca.arm  # noqa: E402 - sets the GL backend first
 from orca.arm.ik import DLSIK, IKConfig  # noqa: E402
 from orca.arm.platforms import get_platform  # noqa: E402
-from _machine import machine, smoke_banner  # noqa: E402 - benchmarks/ is on sys.path when run as a script
 
 TICKS = 500
 DT = 0.01
@@ -57,7 +58,7 @@ def trajectory(ik: DLSIK, home: np.ndarray) -> list[tuple[np.ndarray, np.ndarray
     return out
 
 
-def run_ours(ik: DLSIK, home: np.ndarray, traj) -> tuple[list[float], list[float]]:  # noqa: D103
+def run_ours(ik: DLSIK, home: np.ndarray, traj) -> tuple[list[float], list[float]]:
     q = home.copy()
     times, errs = [], []
     for p, quat in traj:
@@ -76,8 +77,17 @@ def run_dm(physics, site: str, joints: list[str], qadr: np.ndarray, home: np.nda
     times, errs = [], []
     for p, quat in traj:
         t0 = time.perf_counter()
-        res = dmik.qpos_from_site_pose(physics, site, target_pos=p, target_quat=quat, joint_names=joints,
-                                       tol=tol, rot_weight=0.25, max_steps=30, inplace=True)
+        res = dmik.qpos_from_site_pose(
+            physics,
+            site,
+            target_pos=p,
+            target_quat=quat,
+            joint_names=joints,
+            tol=tol,
+            rot_weight=0.25,
+            max_steps=30,
+            inplace=True,
+        )
         times.append(time.perf_counter() - t0)
         errs.append(float(np.linalg.norm(physics.named.data.site_xpos[site] - p)))
         del res
@@ -100,8 +110,7 @@ def bench_ik() -> None:
     joints = list(mount.joint_names)
     print("\nIK per tick (Panda + right hand model, 7 arm joints, 6-D target, warm start, 100 Hz trajectory)")
     # default: orca's teleop tolerances (0.5 mm, 5 mrad) vs dm_control at tol 5e-4; strict: both to ~1e-5
-    for label, cfg, dm_tol in (("default", IKConfig(), 5e-4),
-                               ("strict", IKConfig(pos_tol=1e-5, rot_tol=1e-4), 1e-5)):
+    for label, cfg, dm_tol in (("default", IKConfig(), 5e-4), ("strict", IKConfig(pos_tol=1e-5, rot_tol=1e-4), 1e-5)):
         ik = DLSIK(model, mount.flange_site, mount.joint_names, cfg, rest=mount.arm.home)
         traj = trajectory(ik, home)
         run_ours(ik, home, traj[: min(50, TICKS)])
@@ -117,8 +126,10 @@ def bench_ik() -> None:
             ratios.append(statistics.median(t2) / statistics.median(t1))
         print(f"  [{label}] {'solver':32s} {'p50 ms':>8s} {'p99 ms':>8s} {'p50 err mm':>11s} {'p99 err mm':>11s}")
         for name, t, e in (("orca DLSIK", ours_t, ours_e), ("dm_control qpos_from_site_pose", dm_t, dm_e)):
-            print(f"  {'':{len(label) + 3}s}{name:32s} {1e3 * pct(t, 50):8.3f} {1e3 * pct(t, 99):8.3f} "
-                  f"{1e3 * pct(e, 50):11.4f} {1e3 * pct(e, 99):11.4f}")
+            print(
+                f"  {'':{len(label) + 3}s}{name:32s} {1e3 * pct(t, 50):8.3f} {1e3 * pct(t, 99):8.3f} "
+                f"{1e3 * pct(e, 50):11.4f} {1e3 * pct(e, 99):11.4f}"
+            )
         print(f"  {'':{len(label) + 3}s}speed-up (median of per-round ratios): {statistics.median(ratios):.1f}x")
     print("  goal: <= 0.5 ms per tick")
 
@@ -171,12 +182,21 @@ def bench_sink() -> None:
     from orca.pipeline import build_pipeline
 
     for platform in ("panda", "openarm"):
-        cfg = compose(["source=synthetic", "sink=arm", f"platform={platform}", "pipeline.deterministic=true",
-                       "pipeline.status=false"])
+        cfg = compose(
+            [
+                "source=synthetic",
+                "sink=arm",
+                f"platform={platform}",
+                "pipeline.deterministic=true",
+                "pipeline.status=false",
+            ]
+        )
         report = build_pipeline(cfg).run(max_ticks=SINK_TICKS)
         node = report.node("sink")
-        print(f"  sink=arm platform={platform:8s} p50 {node.p50_ms:.3f} ms  p99 {node.p99_ms:.3f} ms per tick "
-              "(wrist IK + 10 ms of physics)")
+        print(
+            f"  sink=arm platform={platform:8s} p50 {node.p50_ms:.3f} ms  p99 {node.p99_ms:.3f} ms per tick "
+            "(wrist IK + 10 ms of physics)"
+        )
 
 
 def main() -> None:
@@ -199,8 +219,10 @@ def main() -> None:
     print(f"  machine: {machine()}")
     from importlib.metadata import version
 
-    print(f"  mujoco {mujoco.__version__}, dm_control {version('dm_control')}, orca_sim {version('orca_sim')}, "
-          f"gymnasium {gymnasium.__version__}, numpy {np.__version__}; BLAS threads: 1")
+    print(
+        f"  mujoco {mujoco.__version__}, dm_control {version('dm_control')}, orca_sim {version('orca_sim')}, "
+        f"gymnasium {gymnasium.__version__}, numpy {np.__version__}; BLAS threads: 1"
+    )
     bench_ik()
     bench_envs()
     print("\nPipeline")

@@ -21,8 +21,8 @@ import time
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
-import numpy as np  # noqa: E402
-from _machine import machine, smoke_banner  # noqa: E402 - benchmarks/ is on sys.path when run as a script
+import numpy as np
+from _machine import machine, smoke_banner
 
 
 def cpu_env_steps_per_s(n: int) -> float:
@@ -50,7 +50,9 @@ def batched_steps_per_s(env, num_envs: int, calls: int) -> tuple[float, float, s
     states = reset(jax.random.split(jax.random.PRNGKey(0), num_envs))
     rng = np.random.default_rng(0)
     lo, hi = np.asarray(env.lower), np.asarray(env.upper)
-    acts = [jax.numpy.asarray(rng.uniform(lo, hi, size=(num_envs, 17)), dtype=jax.numpy.float32) for _ in range(calls + 1)]
+    acts = [
+        jax.numpy.asarray(rng.uniform(lo, hi, size=(num_envs, 17)), dtype=jax.numpy.float32) for _ in range(calls + 1)
+    ]
     t = time.perf_counter()
     states = jax.block_until_ready(step(states, acts[0]))
     compile_s = time.perf_counter() - t
@@ -64,7 +66,9 @@ def batched_steps_per_s(env, num_envs: int, calls: int) -> tuple[float, float, s
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--smoke", action="store_true", help="2 envs, 2 timed steps")
-    ap.add_argument("--envs", type=int, nargs="+", default=None, help="batch sizes (default 4 32; each size is a compile)")
+    ap.add_argument(
+        "--envs", type=int, nargs="+", default=None, help="batch sizes (default 4 32; each size is a compile)"
+    )
     ap.add_argument("--calls", type=int, default=None, help="timed step calls per batch size")
     args = ap.parse_args()
     if args.smoke:

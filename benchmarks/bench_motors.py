@@ -99,7 +99,7 @@ def _stops_calibration(port: str, baud: int, path: str) -> None:
 WARMUP = 20  # loops before timing starts (the emulator counts their bytes too)
 
 
-def _loop(tick, seconds: float) -> list[float]:  # noqa: ANN001
+def _loop(tick, seconds: float) -> list[float]:
     """Run ``tick`` for ``seconds`` after a short warm-up; the duration of every call."""
     for _ in range(WARMUP):
         tick()
@@ -213,8 +213,10 @@ def run_pipeline(port: str, baud: int, seconds: float, overrides: list[str]) -> 
 def pipelines(baud: int, seconds: float, cpu_load: int, pipelines: dict[str, list[str]] | None = None,
               ceiling_s: float = 3.0) -> None:  # fmt: skip
     ceiling = measure("orca hand", baud, ceiling_s)
-    print(f"bus ceiling at {baud / 1e6:g} Mbaud (orca hand tick, median): {1e3 / ceiling['p50_ms']:.0f} Hz "
-          f"(p50 {ceiling['p50_ms']:.2f} ms, p99 {ceiling['p99_ms']:.2f} ms)")
+    print(
+        f"bus ceiling at {baud / 1e6:g} Mbaud (orca hand tick, median): {1e3 / ceiling['p50_ms']:.0f} Hz "
+        f"(p50 {ceiling['p50_ms']:.2f} ms, p99 {ceiling['p99_ms']:.2f} ms)"
+    )
     print(f"{seconds:g} s per row at 100 Hz; CPU load = {cpu_load} busy processes beside the pipeline and the emulator")
     print()
     print("| pipeline | bus I/O | CPU load | rate | overruns / min | tick p50 / p99 | node p50 / p99 (ms) |")
@@ -291,7 +293,14 @@ def main() -> None:
                       f"({res['bytes_per_loop']:.0f} B/loop, limit {res['limit_hz']:.0f} Hz, "
                       f"{100 * res['efficiency']:.0f} %; p50 {res['p50_ms']:.2f} ms, p99 {res['p99_ms']:.2f} ms)",
                       flush=True)  # fmt: skip
-    cpu = next((ln.split(":", 1)[1].strip() for ln in Path("/proc/cpuinfo").read_text().splitlines() if ln.startswith("model name")), "?")
+    cpu = next(
+        (
+            ln.split(":", 1)[1].strip()
+            for ln in Path("/proc/cpuinfo").read_text().splitlines()
+            if ln.startswith("model name")
+        ),
+        "?",
+    )
     import orca_core
 
     print()
@@ -300,8 +309,10 @@ def main() -> None:
           f"{datetime.date.today().isoformat()}")  # fmt: skip
     print(f"{args.rounds} interleaved rounds of {args.seconds:g} s per driver and baud rate; medians")
     print()
-    print("| baud | driver | bytes/loop | wire-time limit | loop rate | of limit | p50 / p99 loop | "
-          "rate at p50 (of limit) | vs orca_core |")
+    print(
+        "| baud | driver | bytes/loop | wire-time limit | loop rate | of limit | p50 / p99 loop | "
+        "rate at p50 (of limit) | vs orca_core |"
+    )
     print("|---|---|---|---|---|---|---|---|---|")
     for baud in bauds:
         peer = results.get((baud, "orca_core 0.12.0"))
@@ -318,7 +329,6 @@ def main() -> None:
             print(f"| {baud / 1e6:g} M | {name} | {rs[0]['bytes_per_loop']:.0f} | {rs[0]['limit_hz']:.0f} Hz | "
                   f"{rate:.0f} Hz | {100 * eff:.0f} % | {p50:.2f} / {p99:.2f} ms | {1e3 / p50:.0f} Hz ({100 * meff:.0f} %) "
                   f"| {ratio} |")  # fmt: skip
-
 
     if args.plot:
         plot(results, bauds, drivers, Path(args.plot))
@@ -342,7 +352,9 @@ def plot(results: dict, bauds: list[int], drivers: list[str], path: Path) -> Non
         ax.bar(x - 0.2, rates, 0.4, label="loop rate (mean)", color="#3b7dd8")
         ax.bar(x + 0.2, p50, 0.4, label="rate at median loop time", color="#8fb8ee")
         for k, lim in enumerate(limits):
-            ax.plot([k - 0.42, k + 0.42], [lim, lim], color="crimson", lw=2, label="wire-time limit" if k == 0 else None)
+            ax.plot(
+                [k - 0.42, k + 0.42], [lim, lim], color="crimson", lw=2, label="wire-time limit" if k == 0 else None
+            )
         ax.set_xticks(x, [d.replace(" 0.12.0", "\n0.12.0") for d in drivers], fontsize=8)
         ax.set_title(f"17 motors, read + write, {baud / 1e6:g} Mbaud", fontsize=9)
         ax.set_ylabel("Hz")

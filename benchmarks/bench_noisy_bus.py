@@ -28,10 +28,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _machine import machine, smoke_banner  # noqa: E402
+from _machine import machine, smoke_banner
 
 
-def _orca_core_calibration(emu, folder: Path) -> str:  # noqa: ANN001
+def _orca_core_calibration(emu, folder: Path) -> str:
     try:
         import orca_core
         import yaml
@@ -54,7 +54,7 @@ def _orca_core_calibration(emu, folder: Path) -> str:  # noqa: ANN001
         hand.disconnect()
 
 
-def _re_engage(hand) -> None:  # noqa: ANN001
+def _re_engage(hand) -> None:
     """After a stop (the stale-read guard on a starved host): torque on again, as an operator would."""
     for _ in range(20):
         try:
@@ -128,15 +128,20 @@ def main() -> None:
                 time.sleep(next_t - now)
             if now - last_print > 60:
                 last_print = now
-                print(f"  {now - t0:5.0f} s: {ticks} ticks, trips {hand.thermal.trips}, implausible downstream "
-                      f"{implausible_out}, refused {hand.chain.implausible}", flush=True)  # type: ignore[union-attr]
+                print(
+                    f"  {now - t0:5.0f} s: {ticks} ticks, trips {hand.thermal.trips}, implausible downstream "
+                    f"{implausible_out}, refused {hand.chain.implausible}",
+                    flush=True,
+                )  # type: ignore[union-attr]
         elapsed = time.perf_counter() - t0
         stats = hand.stats()
         trips = hand.thermal.trips
         hand.disconnect()
-    print(f"noise: {args.drop:.0%} replies dropped, {args.corrupt:.0%} corrupted, one 0.1 s late every "
-          f"{args.late_every} ticks; emulator: {emu.stats.replies_dropped} dropped, {emu.stats.replies_corrupted} "
-          f"corrupted of {emu.stats.replies + emu.stats.replies_dropped} replies")
+    print(
+        f"noise: {args.drop:.0%} replies dropped, {args.corrupt:.0%} corrupted, one 0.1 s late every "
+        f"{args.late_every} ticks; emulator: {emu.stats.replies_dropped} dropped, {emu.stats.replies_corrupted} "
+        f"corrupted of {emu.stats.replies + emu.stats.replies_dropped} replies"
+    )
     print(f"ticks                      {ticks} in {elapsed:.0f} s ({ticks / elapsed:.1f} Hz, {overruns} overruns)")
     for key in ("bus_timeouts", "bus_corrupt", "bus_rejected", "bus_retries", "bus_recovered", "implausible_reads"):
         print(f"{key:<26} {stats.get(key, 0):.0f}")

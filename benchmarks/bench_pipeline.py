@@ -16,12 +16,13 @@ import tempfile
 import time
 from pathlib import Path
 
+from _machine import machine, smoke_banner  # benchmarks/ is on sys.path when run as a script
+
 from orca.core.hand_model import default_hand_model
 from orca.core.types import OrcaJointPositions
 from orca.pipeline.component import ComponentConfig, Inputs, RunContext, Sink, Source
 from orca.pipeline.graph import build_graph
 from orca.pipeline.scheduler import Scheduler
-from _machine import machine, smoke_banner  # benchmarks/ is on sys.path when run as a script
 
 
 class TrivialSource(Source):
@@ -74,10 +75,10 @@ def bench_help(n=7) -> list[float]:
 
 
 def bench_mcap(n=5000):
-    from orca.schema.codec import codec_for
-    from orca.record.mcap import McapWriter
-    from orca.sources.synthetic import HandPose, landmarks
     from orca.core.types import HandFrame
+    from orca.record.mcap import McapWriter
+    from orca.schema.codec import codec_for
+    from orca.sources.synthetic import HandPose, landmarks
 
     hand = HandFrame(landmarks=landmarks(HandPose.open()))
     joints = OrcaJointPositions.from_array(default_hand_model().neutral)
@@ -104,8 +105,10 @@ def main() -> None:
     ctx = RunContext(hand=default_hand_model())
     print(f"machine: {machine()}")
     oh = bench_overhead(ctx, ticks, rounds)
-    print(f"scheduler overhead per tick (2 trivial nodes, deterministic): median {statistics.median(oh):.1f} µs "
-          f"(rounds: {', '.join(f'{x:.1f}' for x in oh)}; goal ≤ 20 µs)")
+    print(
+        f"scheduler overhead per tick (2 trivial nodes, deterministic): median {statistics.median(oh):.1f} µs "
+        f"(rounds: {', '.join(f'{x:.1f}' for x in oh)}; goal ≤ 20 µs)"
+    )
     for rt in (False, True):
         r = bench_jitter(ctx, jitter_s, realtime=rt)
         print(f"tick jitter at 100 Hz for {jitter_s:g} s{' (pipeline.realtime=true)' if rt else ''}: "
@@ -113,11 +116,15 @@ def main() -> None:
               f"achieved {r.rate_hz:.2f} Hz (goal p99 ≤ 1 ms)")  # fmt: skip
     print(f"load average during the run: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
     h = bench_help(helps)
-    print(f"`orca --help` wall time: median {statistics.median(h) * 1e3:.0f} ms, min {min(h) * 1e3:.0f} ms "
-          "(goal ≤ 500 ms)")
+    print(
+        f"`orca --help` wall time: median {statistics.median(h) * 1e3:.0f} ms, min {min(h) * 1e3:.0f} ms "
+        "(goal ≤ 500 ms)"
+    )
     msgs, mbps, size = bench_mcap(mcap_n)
-    print(f"MCAP write (HandFrame + joints, JSON, zstd): {msgs:,.0f} messages/s, {mbps:.1f} MB/s of JSON, "
-          f"file {size:.2f} MB for {2 * mcap_n:,} messages")
+    print(
+        f"MCAP write (HandFrame + joints, JSON, zstd): {msgs:,.0f} messages/s, {mbps:.1f} MB/s of JSON, "
+        f"file {size:.2f} MB for {2 * mcap_n:,} messages"
+    )
 
 
 if __name__ == "__main__":

@@ -56,7 +56,9 @@ def render_frames(n: int) -> list[tuple]:
     out = []
     for k in range(n):
         q = np.clip(base + 0.3 * np.sin(2 * np.pi * k / 45) * (hi - lo) / 4, lo, hi)
-        res = sink.step(Inputs({"command": OrcaJointPositions.from_array(q, model=ctx.hand)}, {"command": True}), k / 30)
+        res = sink.step(
+            Inputs({"command": OrcaJointPositions.from_array(q, model=ctx.hand)}, {"command": True}), k / 30
+        )
         out.append((res["observation"], res["top"], res["wrist"]))
     sink.stop()
     return out, ctx
@@ -179,7 +181,10 @@ def bench_pipeline(seconds: float, with_recorder: bool, root: Path) -> dict:
         frames = r.frames
     else:
         full, _ = recording_overrides(over)
-        full = [o for o in full if not o.startswith("recorder")] + ["recorder=none", f"pipeline.duration_s={seconds + 0.2}"]
+        full = [o for o in full if not o.startswith("recorder")] + [
+            "recorder=none",
+            f"pipeline.duration_s={seconds + 0.2}",
+        ]
         p = build_pipeline(compose(full))
         rep = Scheduler(p.graph, p.rate_hz, clock=p.context.clock).run(duration_s=seconds + 0.2)
         late, frames = 0, 0
@@ -228,20 +233,32 @@ def main() -> None:
               f"{med(a, 'save'):.2f} | {a[0]['frames']} |")  # fmt: skip
         print(f"| lerobot LeRobotDataset.add_frame | {1e3 * med(b, 'p50'):.2f} | {1e3 * med(b, 'p99'):.2f} | "
               f"{med(b, 'save'):.2f} | {b[0]['frames']} |")  # fmt: skip
-        print(f"| ratio orca/lerobot (median per round) | {ratio('p50'):.2f} | {ratio('p99'):.2f} | {ratio('save'):.2f} | |")
+        print(
+            f"| ratio orca/lerobot (median per round) | {ratio('p50'):.2f} | {ratio('p99'):.2f} | {ratio('save'):.2f} | |"
+        )
         print(f"| CPU per frame, all threads (ms): orca {med(a, 'cpu_ms_per_frame'):.1f}, lerobot "
               f"{med(b, 'cpu_ms_per_frame'):.1f} (loop + image writers + encoding at save) | | | | |")  # fmt: skip
         print(f"budget at 30 fps: 33.3 ms per tick; orca's recorder uses {100 * med(a, 'p50') * 30:.1f} % of it (p50)")
 
-        print(f"\n## 1b. orca's recorder alone on a real 30 Hz clock (pre-rendered frames), {args.seconds:g} s episodes")
-        print("| round | frames | filled frame slots | overruns | record() p99 ms | CPU % of one core while recording |")
+        print(
+            f"\n## 1b. orca's recorder alone on a real 30 Hz clock (pre-rendered frames), {args.seconds:g} s episodes"
+        )
+        print(
+            "| round | frames | filled frame slots | overruns | record() p99 ms | CPU % of one core while recording |"
+        )
         print("|---|---|---|---|---|---|")
         for r in range(args.rounds):
             x = bench_realtime_feed(frames, ctx, tmp / f"rt{r}", args.seconds)
-            print(f"| {r} | {x['frames']} | {x['late']} | {x['overruns']} | {1e3 * x['p99']:.2f} | {x['cpu_pct']:.0f} |")
+            print(
+                f"| {r} | {x['frames']} | {x['late']} | {x['overruns']} | {1e3 * x['p99']:.2f} | {x['cpu_pct']:.0f} |"
+            )
 
-        print(f"\n## 2. real-time pipeline at 30 Hz: sim physics + 2 cameras 224x224 + recording, {args.seconds:g} s episodes")
-        print("| pipeline | achieved Hz | overruns | filled frame slots | frames | tick p50 ms | tick p99 ms | sink p99 ms | recorder p99 ms |")
+        print(
+            f"\n## 2. real-time pipeline at 30 Hz: sim physics + 2 cameras 224x224 + recording, {args.seconds:g} s episodes"
+        )
+        print(
+            "| pipeline | achieved Hz | overruns | filled frame slots | frames | tick p50 ms | tick p99 ms | sink p99 ms | recorder p99 ms |"
+        )
         print("|---|---|---|---|---|---|---|---|---|")
         rows = {"recorder=lerobot": [], "recorder=none": []}
         for r in range(args.rounds):
@@ -257,12 +274,16 @@ def main() -> None:
         print("| codec | save s | s per episode-second |")
         print("|---|---|---|")
         for codec in ("libsvtav1", "h264"):
-            s = statistics.median(bench_orca(frames, ctx, tmp / f"c{codec}{r}", vcodec=codec)["save"] for r in range(args.rounds))
+            s = statistics.median(
+                bench_orca(frames, ctx, tmp / f"c{codec}{r}", vcodec=codec)["save"] for r in range(args.rounds)
+            )
             print(f"| {codec} | {s:.2f} | {s / ((n_frames - 3) / 30):.2f} |")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    print(f"\nreproduce: PYTHONPATH=. python benchmarks/bench_record.py "
-          + ("--smoke" if args.smoke else f"--rounds {args.rounds} --seconds {args.seconds:g}"))
+    print(
+        "\nreproduce: PYTHONPATH=. python benchmarks/bench_record.py "
+        + ("--smoke" if args.smoke else f"--rounds {args.rounds} --seconds {args.seconds:g}")
+    )
 
 
 if __name__ == "__main__":

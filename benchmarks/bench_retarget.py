@@ -46,11 +46,12 @@ import numpy as np  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from _machine import machine, smoke_banner  # noqa: E402 - benchmarks/ is on sys.path when run as a script
+
 from orca.core.joints import JOINT_NAMES  # noqa: E402
 from orca.retarget import Retargeter  # noqa: E402
 from orca.retarget import metrics as M  # noqa: E402
 from orca.retarget.normalise import normalise_landmarks  # noqa: E402
-from _machine import machine, smoke_banner  # noqa: E402 - benchmarks/ is on sys.path when run as a script
 
 CAL = 15  # frames our retargeter spends calibrating; excluded from every method's figures
 DT = 1.0 / 30.0
@@ -104,7 +105,9 @@ def load_synthetic() -> tuple[np.ndarray, list[str]]:
     from orca.pipeline.component import RunContext
     from orca.sources.synthetic import SyntheticConfig, SyntheticSource
 
-    src = SyntheticSource(SyntheticConfig(noise_m=0.0005, wrist_motion=False, cycles=1), RunContext(hand=default_hand_model()))
+    src = SyntheticSource(
+        SyntheticConfig(noise_m=0.0005, wrist_motion=False, cycles=1), RunContext(hand=default_hand_model())
+    )
     src.start()
     frames, labels, t = [], [], 0.0
     while True:
@@ -290,6 +293,7 @@ def reachability(rt: Retargeter, starts: int = 12) -> dict[str, float]:
     rng = np.random.default_rng(0)
     out = {}
     for f in M.PINCH_FINGERS:
+
         def fun(q: np.ndarray, f: str = f) -> tuple[float, np.ndarray]:
             p, jac = kin.fk_jac(q)
             v = p[ix[f"{f}_tip"]] - p[ix["thumb_tip"]]
@@ -346,7 +350,9 @@ def figures(rt: Retargeter, frames: np.ndarray, outputs: dict, scale: float, img
             ax.set_ylabel(("y", "z")[row] + " (mm)")
             if row == 0:
                 d = hp[i] * 1e3
-                ax.set_title(f"frame {i}: human thumb→I/M/R/P {d[0]:.0f}/{d[1]:.0f}/{d[2]:.0f}/{d[3]:.0f} mm", fontsize=9)
+                ax.set_title(
+                    f"frame {i}: human thumb→I/M/R/P {d[0]:.0f}/{d[1]:.0f}/{d[2]:.0f}/{d[3]:.0f} mm", fontsize=9
+                )
             if col == 0:
                 ax.text(0.02, 0.98, label, transform=ax.transAxes, va="top", fontsize=9)
     axes[0, 0].legend(loc="lower left", fontsize=8)
@@ -438,7 +444,7 @@ def main() -> None:
         return M.robot_hand_length(probe.kinematics, probe.geometry) / float(np.median(M.hand_length(loc)))
 
     load0 = os.getloadavg()[0]
-    report = [f"# Retargeting benchmark\n",
+    report = ["# Retargeting benchmark\n",
               f"- date: {datetime.date.today().isoformat()}; machine: {_machine()}; {pinned}; threads: 1",
               "- load average: (filled in at the end)",
               f"- versions: {_versions()}",
@@ -484,8 +490,10 @@ def main() -> None:
     report += ["## Reachability", "",
                "Smallest thumb-tip ↔ fingertip distance the Orcahand's kinematics allow inside the range of motion "
                "(collisions not modelled): " + ", ".join(f"{f} {d:.1f} mm" for f, d in reach.items()), ""]  # fmt: skip
-    report[2] = (f"- load average (1 min) at start / end: {load0:.2f} / {os.getloadavg()[0]:.2f} on {os.cpu_count()} "
-                 "cores shared with other work: wall times include waiting for the CPU, thread CPU time does not")
+    report[2] = (
+        f"- load average (1 min) at start / end: {load0:.2f} / {os.getloadavg()[0]:.2f} on {os.cpu_count()} "
+        "cores shared with other work: wall times include waiting for the CPU, thread CPU time does not"
+    )
     text = "\n".join(report)
     print(text)
     if args.figures and real is None:

@@ -55,7 +55,7 @@ class EmulatorProcess:
         self.proc.communicate(timeout=10)
 
 
-def _loop(tick, seconds: float) -> list[float]:  # noqa: ANN001
+def _loop(tick, seconds: float) -> list[float]:
     for _ in range(WARMUP):
         tick()
     laps = []

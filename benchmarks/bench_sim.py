@@ -33,7 +33,7 @@ from collections.abc import Callable
 os.environ.setdefault("MUJOCO_GL", "egl")
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 
-import numpy as np  # noqa: E402
+import numpy as np
 from _machine import machine, smoke_banner  # benchmarks/ is on sys.path when run as a script
 
 warnings.filterwarnings("ignore")
@@ -111,14 +111,21 @@ def bench_steps(rounds: int, n: int, warmup: int = 300) -> list[tuple[str, float
     for e in envs.values():  # warm-up
         steps_per_s(e, warmup)
     res = interleave({k: (lambda e=e: steps_per_s(e, n)) for k, e in envs.items()}, rounds)
-    rows: list[tuple[str, float, float | None]] = [("peer orca-sim OrcaHandRight-v0 (mesh collisions)",
-                                                    statistics.median(res["peer"]), None)]
+    rows: list[tuple[str, float, float | None]] = [
+        ("peer orca-sim OrcaHandRight-v0 (mesh collisions)", statistics.median(res["peer"]), None)
+    ]
     for c in COLLISION_SETS:
         default = " (default)" if c == "primitive" else ""
-        rows.append((f"orca OrcaHandRight-v1, collision={c}{default}", statistics.median(res[c]),
-                     ratio(res[c], res["peer"])))
-    rows.append(("orca OrcaHandRightCubeOrientation-v1 (collision=legacy)", statistics.median(res["cube"]),
-                 ratio(res["cube"], res["peer"])))
+        rows.append(
+            (f"orca OrcaHandRight-v1, collision={c}{default}", statistics.median(res[c]), ratio(res[c], res["peer"]))
+        )
+    rows.append(
+        (
+            "orca OrcaHandRightCubeOrientation-v1 (collision=legacy)",
+            statistics.median(res["cube"]),
+            ratio(res["cube"], res["peer"]),
+        )
+    )
     return rows
 
 

@@ -27,18 +27,19 @@ from importlib import metadata
 from pathlib import Path
 
 import numpy as np
+from _machine import machine as _machine  # benchmarks/ is on sys.path when run as a script
+from _machine import smoke_banner
 
 from orca.core.types import HandFrame, OrcaJointPositions
 from orca.pipeline.component import ComponentConfig, Inputs, Retargeter
 from orca.pipeline.registry import register
 from orca.sinks.mock import MockSink
-from _machine import machine as _machine  # benchmarks/ is on sys.path when run as a script
-from _machine import smoke_banner  # noqa: E402
 
 
 def machine() -> str:
     versions = ", ".join(f"{p} {metadata.version(p)}" for p in ("mediapipe", "aiohttp", "grpcio", "protobuf"))
     return _machine(versions)
+
 
 # --- probes: a trivial retargeter that remembers the frame's stamp, a mock sink that times each command --------
 @register("retargeter", "bench_probe")
@@ -189,9 +190,16 @@ def bench_grpc(seconds: float, stream_hz: float = 90.0) -> dict:
     r = finish()
     s = r.node("source").extra
     lat = np.asarray(TimedSink.latencies[5:]) + s.get("clock_offset_ms", 0.0) / 1e3
-    return {"sent": n, "received": s.get("frames", 0), "commands": r.node("sink").extra["commands"],
-            "dropped": s["dropped"], "p50": _pct(lat, 50), "p99": _pct(lat, 99),
-            "pipe50": _pct(TimedSink.in_pipeline[5:], 50), "pipe99": _pct(TimedSink.in_pipeline[5:], 99)}
+    return {
+        "sent": n,
+        "received": s.get("frames", 0),
+        "commands": r.node("sink").extra["commands"],
+        "dropped": s["dropped"],
+        "p50": _pct(lat, 50),
+        "p99": _pct(lat, 99),
+        "pipe50": _pct(TimedSink.in_pipeline[5:], 50),
+        "pipe99": _pct(TimedSink.in_pipeline[5:], 99),
+    }
 
 
 def bench_decode(n: int = 2000) -> dict[str, tuple[float, float]]:
@@ -228,10 +236,13 @@ def bench_decode(n: int = 2000) -> dict[str, tuple[float, float]]:
     proto = frame_to_proto(hand_frame(mediapipe_local(0.4), "right", source="x", source_time=0, receive_time=0), 1)
     return {
         "WebXR JSON (1 hand, 25 joints + wrist + head)": timed(lambda i: dec.feed(msgs[i], 1e9 + i / 1000, 0.0)),
-        "HTS CSV (wrist + 21 landmarks)": timed(lambda i: (hts.feed_line(wrist, 0.0, 0.0), hts.feed_line(lms, 0.0, 0.0))),
+        "HTS CSV (wrist + 21 landmarks)": timed(
+            lambda i: (hts.feed_line(wrist, 0.0, 0.0), hts.feed_line(lms, 0.0, 0.0))
+        ),
         "Manus frame v1 (25 typed nodes)": timed(lambda i: manus._decode_orca(frames[i])),
         "gRPC HandFrame (already in the wrist frame)": timed(
-            lambda i: frame_from_proto(proto, source_time=0.0, receive_time=0.0, source="grpc")),
+            lambda i: frame_from_proto(proto, source_time=0.0, receive_time=0.0, source="grpc")
+        ),
     }
 
 
@@ -345,13 +356,17 @@ def main() -> None:
     print(f"machine: {machine()}")
     print(f"\n## Quest WebSocket 90 Hz stream → pipeline → mock sink ({args.seconds:g} s each)")
     print(f"load average before: {os.getloadavg()[0]:.2f}")
-    print("| pipeline rate | sent | received | commands | dropped (bad) | superseded | latency p50 / p99 | "
-          "of which waiting in the pipeline p50 / p99 |")
+    print(
+        "| pipeline rate | sent | received | commands | dropped (bad) | superseded | latency p50 / p99 | "
+        "of which waiting in the pipeline p50 / p99 |"
+    )
     print("|---|---|---|---|---|---|---|---|")
-    runs = [(100, ("pipeline.wake_on_input=false",), "100 Hz, fixed ticks only"),
-            (100, (), "100 Hz, wake on input (default)"),
-            (100, ("pipeline.realtime=true",), "100 Hz, wake on input + realtime"),
-            (250, ("pipeline.wake_on_input=false",), "250 Hz, fixed ticks only")]
+    runs = [
+        (100, ("pipeline.wake_on_input=false",), "100 Hz, fixed ticks only"),
+        (100, (), "100 Hz, wake on input (default)"),
+        (100, ("pipeline.realtime=true",), "100 Hz, wake on input + realtime"),
+        (250, ("pipeline.wake_on_input=false",), "250 Hz, fixed ticks only"),
+    ]
     for rate, extra, label in runs:
         q = bench_quest(rate, args.seconds, extra=extra)
         print(f"| {label} | {q['sent']} | {q['received']:.0f} | {q['commands']:.0f} | {q['dropped']:.0f} | "
@@ -382,9 +397,11 @@ def main() -> None:
             print(f"| {label} | {x['p50']:.2f} | {x['p99']:.2f} | {x['fps']:.1f} | {100 * x['found']:.1f} % |")
         print(f"ratio IMAGE/VIDEO median time: {m['image']['p50'] / m['video']['p50']:.2f}×")
         v = bench_video_pipeline(video, max_frames)
-        print(f"\n## source=video → retargeter → mock sink, as fast as it goes: {v['fps']:.1f} frames/s "
-              f"({v['frames']:.0f} frames, {v['published']:.0f} with a hand, {v['commands']:.0f} commands, "
-              f"MediaPipe p50 {v['mp_p50']:.1f} ms)")
+        print(
+            f"\n## source=video → retargeter → mock sink, as fast as it goes: {v['fps']:.1f} frames/s "
+            f"({v['frames']:.0f} frames, {v['published']:.0f} with a hand, {v['commands']:.0f} commands, "
+            f"MediaPipe p50 {v['mp_p50']:.1f} ms)"
+        )
     else:
         print(f"\n(no video{f' at {video}' if video else ''}: MediaPipe figures skipped; pass --video)")
     tmp.cleanup()

@@ -13,22 +13,22 @@ nothing (the test suite runs it).
 from __future__ import annotations
 
 import argparse
-import sys
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
-from _machine import machine, smoke_banner  # noqa: E402
+from _machine import machine, smoke_banner
 
-from orca.core.types import Image, Observation  # noqa: E402
-from orca.pipeline import make_component  # noqa: E402
-from orca.pipeline.component import RunContext  # noqa: E402
-from orca.pipeline.graph import build_graph  # noqa: E402
-from orca.pipeline.scheduler import Scheduler  # noqa: E402
-from orca.sinks.mock import MockSink  # noqa: E402
+from orca.core.types import Image, Observation
+from orca.pipeline import make_component
+from orca.pipeline.component import RunContext
+from orca.pipeline.graph import build_graph
+from orca.pipeline.scheduler import Scheduler
+from orca.sinks.mock import MockSink
 
 
 class CameraMockSink(MockSink):
@@ -147,10 +147,14 @@ def main() -> None:
         smoke_banner()
         args.seconds, args.rounds = 0.5, 1
     print(f"machine: {machine()}")
-    print(f"pipeline: synthetic 30 Hz -> keyvector -> mock hand + 2 cameras 224x224 @ 30 Hz, 100 Hz, "
-          f"{args.seconds:g} s x {args.rounds} rounds\n")
-    print("| attached | loop Hz | tick p99 ms | jitter p99 ms | overruns | tap p99 ms | writer/view CPU % of a core "
-          "| MB/min | client msgs |")
+    print(
+        f"pipeline: synthetic 30 Hz -> keyvector -> mock hand + 2 cameras 224x224 @ 30 Hz, 100 Hz, "
+        f"{args.seconds:g} s x {args.rounds} rounds\n"
+    )
+    print(
+        "| attached | loop Hz | tick p99 ms | jitter p99 ms | overruns | tap p99 ms | writer/view CPU % of a core "
+        "| MB/min | client msgs |"
+    )
     print("|---|---|---|---|---|---|---|---|---|")
     names = [n for n in CONFIGS if not args.only or args.only in n]
     results: dict[str, list[dict]] = {n: [] for n in names}

@@ -89,16 +89,15 @@ def stress_figure(out: Path) -> None:
     from orca.hardware.hand import OrcaHand
     from orca.hardware.stress import stress_test
 
-    with tempfile.TemporaryDirectory() as d:
-        with Emulator.for_hand("dynamixel", seed=3, time_scale=4.0) as emu:
-            hand = OrcaHand(port=emu.port, calibration_path=Path(d) / "cal.yaml")
-            hand.connect()
-            hand.calibrate()
-            for m in emu.motors:  # then a hand that heats quickly (worn gears, a warm room), so the abort shows
-                m.p.heat_per_ma2_s, m.p.cool_tau_s = 1.2e-4, 120.0
-            report = stress_test(hand, cycles=60, move_s=0.4, dwell_s=0.6, csv_path=Path(d) / "stress.csv",
-                                 plot_path=out / "hardware_stress_temperature.png")  # fmt: skip
-            hand.disconnect()
+    with tempfile.TemporaryDirectory() as d, Emulator.for_hand("dynamixel", seed=3, time_scale=4.0) as emu:
+        hand = OrcaHand(port=emu.port, calibration_path=Path(d) / "cal.yaml")
+        hand.connect()
+        hand.calibrate()
+        for m in emu.motors:  # then a hand that heats quickly (worn gears, a warm room), so the abort shows
+            m.p.heat_per_ma2_s, m.p.cool_tau_s = 1.2e-4, 120.0
+        report = stress_test(hand, cycles=60, move_s=0.4, dwell_s=0.6, csv_path=Path(d) / "stress.csv",
+                             plot_path=out / "hardware_stress_temperature.png")  # fmt: skip
+        hand.disconnect()
     print(f"wrote {report.plot_path}: {report.cycles_done} cycles, {report.reason or 'completed'}")
 
 

@@ -62,7 +62,9 @@ def emulator_figure(out: Path) -> Path:
                     readings.append(r)
                 time.sleep(0.01)
             hand.disconnect()
-    return tactile_figure(times, readings, out, title="emulated full hand: middle finger closes on an object, thumb pressed")
+    return tactile_figure(
+        times, readings, out, title="emulated full hand: middle finger closes on an object, thumb pressed"
+    )
 
 
 def sim_figure(out: Path) -> Path:

@@ -97,14 +97,20 @@ def main() -> None:
         if done["variants"].get(key, {}).get("episodes") == args.rollouts:
             continue
         say(f"variant {key}: {args.rollouts} rollouts")
-        ckpt = _variant_checkpoint(last / "pretrained_model", exp / "variants" / key.replace(":", "_").replace(",", "_"), changes)
-        done["variants"][key] = {"changes": changes,
-                                 **_eval(ckpt, args.rollouts, ckpt.with_name(ckpt.name + "_eval"), args.episode_s)}
+        ckpt = _variant_checkpoint(
+            last / "pretrained_model", exp / "variants" / key.replace(":", "_").replace(",", "_"), changes
+        )
+        done["variants"][key] = {
+            "changes": changes,
+            **_eval(ckpt, args.rollouts, ckpt.with_name(ckpt.name + "_eval"), args.episode_s),
+        }
         path.write_text(json.dumps(done, indent=1))
     for kind in ("checkpoints", "variants"):
         for key, ev in done[kind].items():
             lo, hi = ev["wilson95"]
-            print(f"{kind[:-1]} {key}: {ev['successes']}/{ev['episodes']} (Wilson 95 % {100 * lo:.0f}-{100 * hi:.0f} %)")
+            print(
+                f"{kind[:-1]} {key}: {ev['successes']}/{ev['episodes']} (Wilson 95 % {100 * lo:.0f}-{100 * hi:.0f} %)"
+            )
 
 
 if __name__ == "__main__":

@@ -55,19 +55,32 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--size", choices=sorted(SIZES), default="cpu")
     ap.add_argument("--out", type=Path, default=None)
-    ap.add_argument("--demonstrator", choices=("plan", "expert"), default="plan",
-                    help="source of the demonstrations: the offline-optimised plan (default) or the sampling expert")
+    ap.add_argument(
+        "--demonstrator",
+        choices=("plan", "expert"),
+        default="plan",
+        help="source of the demonstrations: the offline-optimised plan (default) or the sampling expert",
+    )
     ap.add_argument("--demos", type=int, default=10)
     ap.add_argument("--rollouts", type=int, default=10, help="rollouts per checkpoint (the first held-out seeds)")
     ap.add_argument("--final-rollouts", type=int, default=50, help="rollouts of the last checkpoint")
-    ap.add_argument("--eval-every", type=int, default=2000,
-                    help="also evaluate the checkpoints at multiples of this step (success against training steps)")
+    ap.add_argument(
+        "--eval-every",
+        type=int,
+        default=2000,
+        help="also evaluate the checkpoints at multiples of this step (success against training steps)",
+    )
     ap.add_argument("--episode-s", type=float, default=10.0, help="longest demonstration / rollout (s)")
     ap.add_argument("--steps", type=int, default=None, help="override the size's training steps")
     ap.add_argument("--camera", type=int, default=None, help="override the size's camera size (px, square)")
     ap.add_argument("--policy", default=None, help="override the size's policy (conf/policy/<name>)")
-    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                    help="policy field override, e.g. --set n_action_steps=10 (repeatable)")
+    ap.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="policy field override, e.g. --set n_action_steps=10 (repeatable)",
+    )
     ap.add_argument("--device", default="auto")
     ap.add_argument("--num-workers", type=int, default=1)
     ap.add_argument("--no-baseline", action="store_true", help="skip the hold-still baseline")
@@ -154,7 +167,8 @@ def main() -> None:
     done = evals[str(step)]
     results["eval"] = done
     results["headline"] = {
-        "first_10": _subset(done, args.rollouts), f"all_{done['episodes']}": _subset(done, done["episodes"]),
+        "first_10": _subset(done, args.rollouts),
+        f"all_{done['episodes']}": _subset(done, done["episodes"]),
     }
     _save(out, results)
 
@@ -172,15 +186,21 @@ def main() -> None:
         _save(out, results)
     print(json.dumps(results, indent=2, default=str))
     h = results["headline"]
-    say(f"ACT step {step}: {h['first_10']['successes']}/{h['first_10']['episodes']} on the first held-out seeds, "
+    say(
+        f"ACT step {step}: {h['first_10']['successes']}/{h['first_10']['episodes']} on the first held-out seeds, "
         f"{done['successes']}/{done['episodes']} on all ({100 * done['success_rate']:.0f} %, Wilson 95 % "
-        f"{100 * done['wilson95'][0]:.0f}-{100 * done['wilson95'][1]:.0f} %); results in {out / 'results.json'}")
+        f"{100 * done['wilson95'][0]:.0f}-{100 * done['wilson95'][1]:.0f} %); results in {out / 'results.json'}"
+    )
 
 
 def _checkpoints(run: Path) -> list[int]:
     """Steps of the saved checkpoints (``checkpoints/<step>/pretrained_model``), ascending."""
     d = run / "checkpoints"
-    steps = [int(p.name) for p in d.iterdir() if p.name.isdigit() and (p / "pretrained_model").is_dir()] if d.is_dir() else []
+    steps = (
+        [int(p.name) for p in d.iterdir() if p.name.isdigit() and (p / "pretrained_model").is_dir()]
+        if d.is_dir()
+        else []
+    )
     return sorted(steps)
 
 
@@ -232,7 +252,7 @@ class HoldStill:
     def reset(self) -> None:
         self.pose = None
 
-    def select_action(self, observation, task=None, images=None, model=None):  # noqa: ANN001, ANN201
+    def select_action(self, observation, task=None, images=None, model=None):
         if self.pose is None:
             self.pose = observation.state
         return self.pose

@@ -101,8 +101,13 @@ class Bench:
         per_tick = np.stack([self.ticks(k) for k in knot_sets])  # (n, ticks, nu)
         # tick 0: the sink holds the reset pose while the source sees the reset scene for the first time
         nu = self.m.nu
-        ctrl = np.concatenate([np.broadcast_to(hold[None, :, None, :], (n, r, 1, nu)),
-                               np.broadcast_to(per_tick[:, None], (n, r, per_tick.shape[1], nu))], axis=2)
+        ctrl = np.concatenate(
+            [
+                np.broadcast_to(hold[None, :, None, :], (n, r, 1, nu)),
+                np.broadcast_to(per_tick[:, None], (n, r, per_tick.shape[1], nu)),
+            ],
+            axis=2,
+        )
         ctrl = np.repeat(ctrl.reshape(n * r, -1, self.m.nu), self.steps, axis=1)
         out, _ = rollout.rollout([self.m] * (n * r), self.datas, np.tile(states, (n, 1)), ctrl)
         qp = out[:, self.ends, 1 : 1 + self.m.nq]
@@ -200,7 +205,11 @@ def main() -> None:
         score = res["score"].mean(1)
         elite = np.argsort(-score)[: args.elites]
         mean = cands[elite].mean(0)
-        row = {"iteration": it, "best_batch_score": float(score[elite[0]]), "mean_batch_success": float(res["success"][0].mean())}
+        row = {
+            "iteration": it,
+            "best_batch_score": float(score[elite[0]]),
+            "mean_batch_success": float(res["success"][0].mean()),
+        }
         if it % 5 == 4 or it == args.iterations - 1:
             v = bench.play([mean], val)
             row.update(val_score=float(v["score"].mean()), val_success=float(v["success"].mean()))

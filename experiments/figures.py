@@ -1,6 +1,6 @@
 """Pictures for docs/learn.md, made from an experiment's own outputs (dataset, rollout videos, eval report).
 
-    PYTHONPATH=. python experiments/figures.py outputs/experiments/cube_act_cpu docs/img
+PYTHONPATH=. python experiments/figures.py outputs/experiments/cube_act_cpu docs/img
 """
 
 from __future__ import annotations
@@ -79,7 +79,9 @@ def rollout_strip(report: Path, out: Path, frames: int = 5, success: bool = True
 def checkpoints_figure(results: dict, out: Path) -> Path | None:
     """How far each rollout turned the cube (best alignment of the red face with up), per training checkpoint, beside
     the hold-still floor; successes counted above the points.  None when there is no evaluation to show."""
-    evals = results.get("evals") or ({} if not results.get("eval") else {str(results["train"]["steps"]): results["eval"]})
+    evals = results.get("evals") or (
+        {} if not results.get("eval") else {str(results["train"]["steps"]): results["eval"]}
+    )
     if not evals:
         return None
     import matplotlib

@@ -6,9 +6,9 @@ until a name is used.
 
 from __future__ import annotations
 
-from orca._lazy import lazy_getattr
-
 from typing import TYPE_CHECKING
+
+from orca._lazy import lazy_getattr
 
 __version__ = "0.1.0"
 

@@ -14,7 +14,7 @@ import sys
 # Plain help text: typer's rich formatter costs ~0.3 s of imports on every `orca --help`.
 os.environ.setdefault("TYPER_USE_RICH", "0")
 
-import typer  # noqa: E402
+import typer
 
 app = typer.Typer(
     name="orca",

@@ -80,7 +80,9 @@ def run_multirun(overrides: Sequence[str]) -> None:
         if e.code not in (0, None):
             crashed = "the sweep failed: see the message above"
     except Exception as e:  # noqa: BLE001 - a launcher that lost a job (killed): still report the others
-        crashed = f"the launcher stopped ({type(e).__name__}: {str(e).strip().splitlines()[0] if str(e).strip() else ''})"
+        crashed = (
+            f"the launcher stopped ({type(e).__name__}: {str(e).strip().splitlines()[0] if str(e).strip() else ''})"
+        )
     finally:
         sys.argv = argv
     results, failed = collect_sweep(Path(sweep_dir))

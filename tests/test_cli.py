@@ -87,14 +87,30 @@ def test_bounded_run_prints_rates():
 
 
 def test_multirun_sweeps(tmp_path):
-    r = orca("run", "-m", "sink=mock", "sink.tau_s=0,0.05", "pipeline.duration_s=0.2", f"hydra.sweep.dir={tmp_path}", timeout=240)
+    r = orca(
+        "run",
+        "-m",
+        "sink=mock",
+        "sink.tau_s=0,0.05",
+        "pipeline.duration_s=0.2",
+        f"hydra.sweep.dir={tmp_path}",
+        timeout=240,
+    )
     assert r.returncode == 0, r.stderr
     assert r.stdout.count("#") >= 2 or "Launching 2 jobs" in (r.stdout + r.stderr)
     assert sorted(p.name for p in tmp_path.iterdir() if p.is_dir()) == ["0", "1"]
 
 
 def test_multirun_bad_job_is_one_line_and_the_rest_run(tmp_path):
-    r = orca("run", "-m", "sink=mock", "sink.tau_s=a,0", "pipeline.duration_s=0.2", f"hydra.sweep.dir={tmp_path}", timeout=240)
+    r = orca(
+        "run",
+        "-m",
+        "sink=mock",
+        "sink.tau_s=a,0",
+        "pipeline.duration_s=0.2",
+        f"hydra.sweep.dir={tmp_path}",
+        timeout=240,
+    )
     assert r.returncode == 2, r.stderr
     assert "Traceback" not in r.stderr
     assert "orca: error: job #0 (" in r.stderr and "sink.tau_s: Input should be a valid number" in r.stderr

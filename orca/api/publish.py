@@ -107,8 +107,10 @@ class Publisher:
     def _drain(self, timeout_s: float = 0.5) -> None:
         """Give the last frame a moment to leave before the stream closes."""
         end = time.monotonic() + timeout_s
-        while self.client.connected.is_set() and self.client.counters.get("sent") < self.published and (
-            time.monotonic() < end
+        while (
+            self.client.connected.is_set()
+            and self.client.counters.get("sent") < self.published
+            and (time.monotonic() < end)
         ):
             if self.client.counters.get("sent") + self.client.counters.get("superseded") >= self.published:
                 break

@@ -16,8 +16,9 @@ def adb_reverse(port: int, adb: str | None = None) -> str:
         return (f"adb not found: install it (apt install adb) and connect the headset by USB, or open "
                 f"http://<this-machine>:{port} over Wi-Fi with https (see docs/teleop.md)")  # fmt: skip
     try:
-        proc = subprocess.run([exe, "reverse", f"tcp:{port}", f"tcp:{port}"], capture_output=True, text=True, timeout=10,
-                              check=False)  # a failure is a message, below
+        proc = subprocess.run(
+            [exe, "reverse", f"tcp:{port}", f"tcp:{port}"], capture_output=True, text=True, timeout=10, check=False
+        )  # a failure is a message, below
     except (OSError, subprocess.TimeoutExpired) as e:
         return f"adb reverse failed ({e}): is the headset connected and USB debugging allowed?"
     if proc.returncode != 0:

@@ -83,8 +83,10 @@ class HandSinkSpec:
     def step_policy(self, policy: Any, task: str | None = None):
         """One closed-loop step: ``policy.select_action(observation, task=task)`` → command → new observation."""
         self._require()
-        action = policy.select_action(self.observation, task=task) if task is not None else policy.select_action(
-            self.observation
+        action = (
+            policy.select_action(self.observation, task=task)
+            if task is not None
+            else policy.select_action(self.observation)
         )
         return self.send(action)
 

@@ -10,10 +10,8 @@ Importing ``orca.arm`` also registers the arm tasks with Gymnasium (``gym.make("
 
 from __future__ import annotations
 
-from orca._lazy import lazy_getattr
-
-
 import orca.sim  # noqa: F401 - picks MuJoCo's headless GL backend before anything imports mujoco
+from orca._lazy import lazy_getattr
 from orca.paths import models_dir
 
 _ARMS = models_dir() / "arms"

@@ -176,7 +176,12 @@ def arm_mjcf(spec: ArmSpec, model_name: str) -> mjcf.RootElement:
         _add_mjcf_shapes(body, f"link{i + 1}", shapes[i + 1])
     flange = body.add("body", name="flange_body", pos=spec.flange_pos, quat=spec.flange_quat, gravcomp=1)
     flange.add(
-        "geom", name="flange_disc", type="cylinder", size=(0.035, 0.004), pos=(0, 0, -0.004), rgba=FLANGE_RGBA,
+        "geom",
+        name="flange_disc",
+        type="cylinder",
+        size=(0.035, 0.004),
+        pos=(0, 0, -0.004),
+        rgba=FLANGE_RGBA,
         mass=0.05,
     )
     flange.add("site", name="flange", size=(0.01,), rgba=(1, 0.3, 0.1, 1), group=4)
@@ -212,33 +217,89 @@ def _scene(root: mjcf.RootElement, platform: Platform) -> None:
     getattr(vis, "global").set_attributes(offwidth=1280, offheight=960, azimuth=150, elevation=-25)
     vis.quality.shadowsize = 4096
     root.asset.add(
-        "texture", name="grid", type="2d", builtin="checker", rgb1=(0.62, 0.63, 0.66), rgb2=(0.54, 0.55, 0.58),
-        width=512, height=512,
+        "texture",
+        name="grid",
+        type="2d",
+        builtin="checker",
+        rgb1=(0.62, 0.63, 0.66),
+        rgb2=(0.54, 0.55, 0.58),
+        width=512,
+        height=512,
     )
     root.asset.add("material", name="floor", texture="grid", texrepeat=(8, 8), reflectance=0.0)
-    root.asset.add("texture", name="sky", type="skybox", builtin="gradient", rgb1=(0.55, 0.65, 0.78),
-                   rgb2=(0.12, 0.13, 0.16), width=256, height=256)
-    root.worldbody.add("light", name="key", pos=(1.5, -1.0, 3.0), dir=(-0.5, 0.33, -1.0), directional=True,
-                       castshadow=True, diffuse=(0.45, 0.45, 0.45))
-    root.worldbody.add("light", name="fill", pos=(-1.5, 1.5, 2.5), dir=(0.5, -0.5, -1.0), directional=True,
-                       castshadow=False, diffuse=(0.2, 0.2, 0.2))
+    root.asset.add(
+        "texture",
+        name="sky",
+        type="skybox",
+        builtin="gradient",
+        rgb1=(0.55, 0.65, 0.78),
+        rgb2=(0.12, 0.13, 0.16),
+        width=256,
+        height=256,
+    )
     root.worldbody.add(
-        "geom", name="floor", type="plane", size=(3, 3, 0.05), material="floor", contype=WORLD_CONTYPE,
-        conaffinity=WORLD_CONAFFINITY, condim=3,
+        "light",
+        name="key",
+        pos=(1.5, -1.0, 3.0),
+        dir=(-0.5, 0.33, -1.0),
+        directional=True,
+        castshadow=True,
+        diffuse=(0.45, 0.45, 0.45),
+    )
+    root.worldbody.add(
+        "light",
+        name="fill",
+        pos=(-1.5, 1.5, 2.5),
+        dir=(0.5, -0.5, -1.0),
+        directional=True,
+        castshadow=False,
+        diffuse=(0.2, 0.2, 0.2),
+    )
+    root.worldbody.add(
+        "geom",
+        name="floor",
+        type="plane",
+        size=(3, 3, 0.05),
+        material="floor",
+        contype=WORLD_CONTYPE,
+        conaffinity=WORLD_CONAFFINITY,
+        condim=3,
     )
     if platform.column is not None:
         height, radius, mass = platform.column
         col = root.worldbody.add("body", name="column")
-        col.add("geom", name="column", type="cylinder", fromto=(0, 0, 0, 0, 0, height - 0.02), size=(radius,),
-                rgba=JOINT_RGBA, mass=mass, contype=ARM_CONTYPE, conaffinity=ARM_CONAFFINITY)
-        col.add("geom", name="shoulders", type="box", pos=(0, 0, height), size=(0.045, 0.035, 0.05),
-                rgba=ARM_RGBA, mass=0.5, contype=ARM_CONTYPE, conaffinity=ARM_CONAFFINITY)
+        col.add(
+            "geom",
+            name="column",
+            type="cylinder",
+            fromto=(0, 0, 0, 0, 0, height - 0.02),
+            size=(radius,),
+            rgba=JOINT_RGBA,
+            mass=mass,
+            contype=ARM_CONTYPE,
+            conaffinity=ARM_CONAFFINITY,
+        )
+        col.add(
+            "geom",
+            name="shoulders",
+            type="box",
+            pos=(0, 0, height),
+            size=(0.045, 0.035, 0.05),
+            rgba=ARM_RGBA,
+            mass=0.5,
+            contype=ARM_CONTYPE,
+            conaffinity=ARM_CONAFFINITY,
+        )
     # cameras on the work space in front of the robot (x forward): a three-quarter view, a side view, a top view
     tx, tz = platform.workspace_centre
-    for name, pos in (("front", (tx + 1.2, -0.95, tz + 0.55)), ("side", (tx, -1.7, tz + 0.35)),
-                      ("top", (tx + 0.001, 0.0, tz + 1.5))):
-        root.worldbody.add("camera", name=name, pos=pos, xyaxes=look_at(np.asarray(pos), np.array([tx, 0.0, tz])),
-                           fovy=45)
+    for name, pos in (
+        ("front", (tx + 1.2, -0.95, tz + 0.55)),
+        ("side", (tx, -1.7, tz + 0.35)),
+        ("top", (tx + 0.001, 0.0, tz + 1.5)),
+    ):
+        root.worldbody.add(
+            "camera", name=name, pos=pos, xyaxes=look_at(np.asarray(pos), np.array([tx, 0.0, tz])), fovy=45
+        )
 
 
 def look_at(pos: np.ndarray, target: np.ndarray, up: npt.ArrayLike = (0.0, 0.0, 1.0)) -> np.ndarray:
@@ -268,8 +329,9 @@ def platform_mjcf(platform: Platform, hand_path: HandPath | None) -> mjcf.RootEl
             pos, quat = hand_mount(mount, hand)
             frame_site = site.parent.add("site", name="hand_mount", pos=pos, quat=quat, size=(0.005,), group=5)
             frame_site.attach(hand)
-        mount_site = root.worldbody.add("site", name=f"{mount.prefix}_mount", pos=mount.pos, quat=mount.quat,
-                                        size=(0.005,), group=5)
+        mount_site = root.worldbody.add(
+            "site", name=f"{mount.prefix}_mount", pos=mount.pos, quat=mount.quat, size=(0.005,), group=5
+        )
         mount_site.attach(arm)
     return root
 
@@ -382,16 +444,18 @@ def _shape_origin(s: dict[str, Any]) -> tuple[np.ndarray, tuple[float, float, fl
     return (a + b) / 2, _matrix_rpy(r), length
 
 
-def _urdf_link(robot: ET.Element, name: str, shapes: list[dict[str, Any]], inertial: dict[str, Any] | None,
-               color: str) -> None:
+def _urdf_link(
+    robot: ET.Element, name: str, shapes: list[dict[str, Any]], inertial: dict[str, Any] | None, color: str
+) -> None:
     link = ET.SubElement(robot, "link", name=name)
     if inertial is not None:
         ine = ET.SubElement(link, "inertial")
         _origin(ine, inertial["pos"], inertial["rpy"])
         ET.SubElement(ine, "mass", value=f"{inertial['mass']:.10g}")
         i = inertial["diag"]
-        ET.SubElement(ine, "inertia", ixx=f"{i[0]:.10g}", ixy="0", ixz="0", iyy=f"{i[1]:.10g}", iyz="0",
-                      izz=f"{i[2]:.10g}")
+        ET.SubElement(
+            ine, "inertia", ixx=f"{i[0]:.10g}", ixy="0", ixz="0", iyy=f"{i[1]:.10g}", iyz="0", izz=f"{i[2]:.10g}"
+        )
     for s in shapes:
         center, rpy, length = _shape_origin(s)
         for tag in ("visual", "collision"):
@@ -437,10 +501,20 @@ def platform_urdf(
     ET.SubElement(robot, "link", name="world")
     if platform.column is not None:
         height, radius, mass = platform.column
-        col = {"kind": "cylinder", "from": np.zeros(3), "to": np.array([0, 0, height - 0.02]), "radius": radius,
-               "role": "housing"}
-        _urdf_link(robot, "column", [col], {"mass": mass, "pos": (0, 0, height / 2), "rpy": (0, 0, 0),
-                                            "diag": _cyl_inertia(mass, radius, height)}, "arm_dark")
+        col = {
+            "kind": "cylinder",
+            "from": np.zeros(3),
+            "to": np.array([0, 0, height - 0.02]),
+            "radius": radius,
+            "role": "housing",
+        }
+        _urdf_link(
+            robot,
+            "column",
+            [col],
+            {"mass": mass, "pos": (0, 0, height / 2), "rpy": (0, 0, 0), "diag": _cyl_inertia(mass, radius, height)},
+            "arm_dark",
+        )
         j = ET.SubElement(robot, "joint", name="column_fixed", type="fixed")
         ET.SubElement(j, "parent", link="world")
         ET.SubElement(j, "child", link="column")
@@ -462,8 +536,14 @@ def platform_urdf(
             ET.SubElement(j, "parent", link=parent)
             ET.SubElement(j, "child", link=link)
             ET.SubElement(j, "axis", xyz=_fmt(joint.axis))
-            ET.SubElement(j, "limit", lower=f"{joint.range[0]:.10g}", upper=f"{joint.range[1]:.10g}",
-                          effort=f"{joint.effort:.10g}", velocity=f"{joint.velocity:.10g}")
+            ET.SubElement(
+                j,
+                "limit",
+                lower=f"{joint.range[0]:.10g}",
+                upper=f"{joint.range[1]:.10g}",
+                effort=f"{joint.effort:.10g}",
+                velocity=f"{joint.velocity:.10g}",
+            )
             parent = link
         flange = f"{p}/flange"
         ET.SubElement(robot, "link", name=flange)

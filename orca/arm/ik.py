@@ -99,8 +99,9 @@ class DLSIK:
         m = self.config.limit_margin
         self.lower = rng[:, 0] + m
         self.upper = rng[:, 1] - m
-        self.rest = np.clip(np.asarray(rest if rest is not None else (self.lower + self.upper) / 2, float),
-                            self.lower, self.upper)
+        self.rest = np.clip(
+            np.asarray(rest if rest is not None else (self.lower + self.upper) / 2, float), self.lower, self.upper
+        )
         n = len(jids)
         self._jac = np.zeros((6, model.nv))
         self._j = np.zeros((6, n))

@@ -14,8 +14,9 @@ import numpy as np
 import orca.sim  # noqa: F401 - headless GL backend before mujoco loads
 
 
-def render_platform(name: str, camera: str = "front", width: int = 800, height: int = 600,
-                    settle_s: float = 0.3) -> np.ndarray:
+def render_platform(
+    name: str, camera: str = "front", width: int = 800, height: int = 600, settle_s: float = 0.3
+) -> np.ndarray:
     """An RGB picture of a platform at home, after ``settle_s`` of simulated time."""
     import mujoco
 

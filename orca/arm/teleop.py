@@ -53,8 +53,9 @@ class PlatformOptions(BaseModel):
 class PlatformTeleop:
     """Runs a platform's simulation under operator control, one control period per :meth:`tick`."""
 
-    def __init__(self, options: PlatformOptions | None = None, *, control_dt: float = 0.01,
-                 robot: ArmRobot | None = None) -> None:
+    def __init__(
+        self, options: PlatformOptions | None = None, *, control_dt: float = 0.01, robot: ArmRobot | None = None
+    ) -> None:
         self.options = options or PlatformOptions()
         platform = get_platform(self.options.name)
         fresh = robot is None
@@ -70,9 +71,13 @@ class PlatformTeleop:
             spec = arm.mount.arm
             ws = self.options.workspace or Workspace(min=spec.workspace_min, max=spec.workspace_max, reach=spec.reach)
             base = np.asarray(arm.mount.pos, dtype=np.float64)
-            cfg = self.options.wrist.model_copy(update={
-                "workspace_min": tuple(base + ws.min), "workspace_max": tuple(base + ws.max), "reach": ws.reach,
-            })
+            cfg = self.options.wrist.model_copy(
+                update={
+                    "workspace_min": tuple(base + ws.min),
+                    "workspace_max": tuple(base + ws.max),
+                    "reach": ws.reach,
+                }
+            )
             site = self.robot.model.site(arm.control_site).name
             ik = DLSIK(self.robot.model, site, arm.mount.joint_names, cfg.ik, rest=arm.home)
             ik.set_configuration(self.robot.data.qpos)

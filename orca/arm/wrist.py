@@ -119,8 +119,9 @@ class WristController:
     # --- operator controls ------------------------------------------------------------------------------
     def reset(self, q: npt.ArrayLike | None = None) -> None:
         """Start over from ``q`` (default: home): no anchor, clutch engaged."""
-        self.q_cmd = np.clip(np.asarray(q if q is not None else self.home, dtype=np.float64),
-                             self.ik.lower, self.ik.upper)
+        self.q_cmd = np.clip(
+            np.asarray(q if q is not None else self.home, dtype=np.float64), self.ik.lower, self.ik.upper
+        )
         self._anchor = None
         self._engaged = True
         self._going_home = False

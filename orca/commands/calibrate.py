@@ -19,9 +19,7 @@ def register(app: typer.Typer) -> None:
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
         from orca.commands._hardware import echo, make_hand, stopping_safely
-        from orca.core.joints import JOINT_NAMES
-
-        from orca.core.joints import unknown_joint_message, unknown_joints
+        from orca.core.joints import JOINT_NAMES, unknown_joint_message, unknown_joints
         from orca.errors import OrcaError
 
         wanted = [j.strip() for j in joints.split(",") if j.strip()] if joints else None
@@ -36,7 +34,7 @@ def register(app: typer.Typer) -> None:
                               TimeElapsedColumn()) as bar:  # fmt: skip
                     task = bar.add_task("calibrating", total=None)
 
-                    def progress(e) -> None:  # noqa: ANN001
+                    def progress(e) -> None:
                         if e.kind == "started":
                             bar.update(task, total=e.total)
                         if e.kind in ("step_started", "step_skipped"):
@@ -61,7 +59,7 @@ def register(app: typer.Typer) -> None:
             echo(f"{j:<12} {mid:>5} {lim.lower:>12.4f} {lim.upper:>12.4f} {math.degrees(lim.upper - lim.lower):>13.1f}")
 
 
-def what_was_kept(path, model) -> str:  # noqa: ANN001
+def what_was_kept(path, model) -> str:
     """One line for an interrupted run: the calibration file as it is now, and where this run's steps wait."""
     from pathlib import Path
 

@@ -20,8 +20,8 @@ def register(app: typer.Typer) -> None:
         """
         import sys
 
-        from orca.errors import OrcaError
         from orca.api.publish import Publisher, make_source
+        from orca.errors import OrcaError
 
         target, token, source, overrides = None, None, "webcam", []
         tls: dict[str, str] = {}

@@ -33,7 +33,6 @@ def register(app: typer.Typer) -> None:
         import sys
 
         from orca.api.quest import adb_reverse, check_link
-
         from orca.errors import ConfigError
 
         overrides = list(ctx.args)

@@ -26,7 +26,7 @@ def register(app: typer.Typer) -> None:
             if not yes:
                 input()
 
-        def progress(e) -> None:  # noqa: ANN001
+        def progress(e) -> None:
             echo(f"[{e.phase}] {e.message}")
 
         with stopping_safely():

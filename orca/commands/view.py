@@ -13,8 +13,9 @@ def register(app: typer.Typer) -> None:
         dataset: Path = typer.Argument(..., help="the dataset root (holds meta/info.json)"),
         episode: list[int] = typer.Option(None, "--episode", "-e", help="episode index (repeatable); default all"),
         save: Path = typer.Option(None, "--save", help="write a .rrd instead of opening a viewer"),
-        connect: str = typer.Option(None, "--connect", help="stream to a running viewer, e.g. "
-                                    "rerun+http://127.0.0.1:9876/proxy"),
+        connect: str = typer.Option(
+            None, "--connect", help="stream to a running viewer, e.g. rerun+http://127.0.0.1:9876/proxy"
+        ),
         side: str = typer.Option("right", "--side", help="which hand model to pose (right, left)"),
     ) -> None:
         """Show a dataset's episodes in Rerun: the hand posed from observation.state (solid) and action (ghost)."""

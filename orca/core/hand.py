@@ -132,7 +132,9 @@ class BaseHand(abc.ABC):
         else:
             arr = np.asarray(pose, dtype=np.float64).reshape(-1)
             if arr.shape[0] != len(JOINT_NAMES):
-                raise ValueError(f"a joint array needs {len(JOINT_NAMES)} values in canonical order, got {arr.shape[0]}")
+                raise ValueError(
+                    f"a joint array needs {len(JOINT_NAMES)} values in canonical order, got {arr.shape[0]}"
+                )
             arr = arr.copy()
         if np.any(np.isinf(arr)):
             raise ValueError("joint targets must be finite")
@@ -184,9 +186,11 @@ class BaseHand(abc.ABC):
 
     def _full_from(self, pose: PoseLike) -> np.ndarray:
         if isinstance(pose, Mapping):
-            return OrcaJointPositions.from_dict(pose, model=self.model, rom="clamp").filled_from(
-                self.model.neutral
-            ).as_array()
+            return (
+                OrcaJointPositions.from_dict(pose, model=self.model, rom="clamp")
+                .filled_from(self.model.neutral)
+                .as_array()
+            )
         return np.asarray(pose, dtype=np.float64).reshape(len(JOINT_NAMES))
 
     def remove_position(self, name: str) -> None:
@@ -200,7 +204,11 @@ class BaseHand(abc.ABC):
         self.set_joint_positions(self._named[name], num_steps=num_steps, step_size=step_size)
 
     def play_named_positions(
-        self, names: Sequence[str], cycles: int = 1, num_steps: int = 50, step_size: float = 0.01,
+        self,
+        names: Sequence[str],
+        cycles: int = 1,
+        num_steps: int = 50,
+        step_size: float = 0.01,
         return_to_neutral: bool = True,
     ) -> None:
         for _ in range(cycles):

@@ -46,7 +46,7 @@ class OrcaJointPositions(Mapping[str, float]):
     0.3
     """
 
-    __slots__ = ("_names", "_values", "_index")
+    __slots__ = ("_index", "_names", "_values")
 
     def __init__(
         self,
@@ -115,9 +115,7 @@ class OrcaJointPositions(Mapping[str, float]):
             out = cls.__new__(cls)  # fast path for the hot loop: a full canonical array, no dict round trip
             out._init(JOINT_NAMES, arr.copy(), _ALL_IDX, model, rom)
             return out
-        return cls(
-            {j: float(v) for j, v in zip(order, arr, strict=True) if not np.isnan(v)}, model=model, rom=rom
-        )
+        return cls({j: float(v) for j, v in zip(order, arr, strict=True) if not np.isnan(v)}, model=model, rom=rom)
 
     from_ndarray = from_array  # the old stack's name
 
@@ -126,9 +124,7 @@ class OrcaJointPositions(Mapping[str, float]):
         cls, data: Mapping[str, float | None], *, model: object | None = None, rom: RomPolicy = "error"
     ) -> OrcaJointPositions:
         """From ``{joint: degrees}``: the edge where people type angles."""
-        return cls(
-            {k: math.radians(v) for k, v in data.items() if v is not None}, model=model, rom=rom
-        )
+        return cls({k: math.radians(v) for k, v in data.items() if v is not None}, model=model, rom=rom)
 
     @classmethod
     def neutral(cls, model: object | None = None) -> OrcaJointPositions:

@@ -196,5 +196,9 @@ class MockOrcaHand(BaseHand):
         """Returns at once: the mock has no thermal hold."""
 
     def stats(self) -> dict[str, float]:
-        return {"commands_sent": float(self.commands_sent), "thermal_trips": 0.0, "fault_recoveries": 0.0,
-                "commands_held": 0.0}
+        return {
+            "commands_sent": float(self.commands_sent),
+            "thermal_trips": 0.0,
+            "fault_recoveries": 0.0,
+            "commands_held": 0.0,
+        }

@@ -300,7 +300,13 @@ class Bus(abc.ABC):
         self.last_write = now
 
     def _exchange(
-        self, packet: bytes, expect: Sequence[int], rx_bytes: int, *, fast: bool = False, prefix: bytes = b"",
+        self,
+        packet: bytes,
+        expect: Sequence[int],
+        rx_bytes: int,
+        *,
+        fast: bool = False,
+        prefix: bytes = b"",
         reply_len: int | Mapping[int, int] | None = None,
     ) -> dict[int, tuple[int, bytes]]:
         """Send ``prefix + packet`` in one write and collect one status packet per id in ``expect``.
@@ -316,7 +322,13 @@ class Bus(abc.ABC):
         return self._collect(self._request(packet, expect, rx_bytes, fast=fast, prefix=prefix, reply_len=reply_len))
 
     def _request(
-        self, packet: bytes, expect: Sequence[int], rx_bytes: int, *, fast: bool = False, prefix: bytes = b"",
+        self,
+        packet: bytes,
+        expect: Sequence[int],
+        rx_bytes: int,
+        *,
+        fast: bool = False,
+        prefix: bytes = b"",
         reply_len: int | Mapping[int, int] | None = None,
     ) -> _Flight:
         """The sending half of :meth:`_exchange`: the reply's deadline counts from now."""
@@ -421,8 +433,11 @@ class DynamixelBus(Bus):
             raise MotorStatusError(
                 f"motor {motor_id} refused {what}: {dxl.ERROR_NAMES.get(num, f'error {num}')} "
                 + ("(EEPROM settings can only change with torque off)" if num == dxl.ERR_ACCESS else "")
-                + ("(a hardware error is latched: `orca doctor` names it; orca reboots the motor once it is safe)"
-                   if num == dxl.ERR_RESULT_FAIL else "")
+                + (
+                    "(a hardware error is latched: `orca doctor` names it; orca reboots the motor once it is safe)"
+                    if num == dxl.ERR_RESULT_FAIL
+                    else ""
+                )
             )
 
     def _instruction(self, motor_id: int, inst: int, params: bytes) -> bytes:

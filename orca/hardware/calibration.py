@@ -66,7 +66,7 @@ class CalibrationEvent:
 Progress = Callable[[CalibrationEvent], None]
 
 
-def _center_feetech(hand, ids: list[int]) -> dict[int, int]:  # noqa: ANN001
+def _center_feetech(hand, ids: list[int]) -> dict[int, int]:
     """Set Homing_Offset so each motor reads 2048 where it is now; returns the offsets written."""
     chain = hand.chain
     chain.set_torque(False, ids)
@@ -87,7 +87,7 @@ def _center_feetech(hand, ids: list[int]) -> dict[int, int]:  # noqa: ANN001
     return offsets
 
 
-def _recentre_feetech(hand, motor_id: int, data: CalibrationData) -> None:  # noqa: ANN001
+def _recentre_feetech(hand, motor_id: int, data: CalibrationData) -> None:
     """Shift a fully calibrated Feetech motor's frame so its range is centred on 2048 (far from the wrap)."""
     chain = hand.chain
     lim = data.motors[motor_id]
@@ -110,7 +110,7 @@ def _recentre_feetech(hand, motor_id: int, data: CalibrationData) -> None:  # no
     chain.read_state([motor_id])
 
 
-def _validate(hand, joint: str, motor_id: int, lower: float, upper: float) -> str | None:  # noqa: ANN001
+def _validate(hand, joint: str, motor_id: int, lower: float, upper: float) -> str | None:
     p = hand.model.calibration
     travel = upper - lower
     baseline = math.radians(hand.model.motor_travel_deg.get(joint, 0.0))
@@ -122,7 +122,7 @@ def _validate(hand, joint: str, motor_id: int, lower: float, upper: float) -> st
     return None
 
 
-def _torque_off(chain, motor_id: int) -> None:  # noqa: ANN001
+def _torque_off(chain, motor_id: int) -> None:
     """Release one motor, insisting: a lost acknowledgement would leave it pressing on the stop."""
     for _ in range(5):
         if not chain.set_torque(False, [motor_id]):
@@ -131,7 +131,7 @@ def _torque_off(chain, motor_id: int) -> None:  # noqa: ANN001
 
 
 def _drive(
-    hand,  # noqa: ANN001
+    hand,
     motors: dict[int, int],
     current_ma: dict[int, float],
     *,
@@ -303,7 +303,7 @@ def calibrate_hand(
     return data
 
 
-def _complete_file(path: Path, model) -> bool:  # noqa: ANN001
+def _complete_file(path: Path, model) -> bool:
     """Whether ``path`` holds a complete calibration of ``model`` (one worth keeping until a new one is done)."""
     try:
         data = CalibrationData.load(path)
@@ -312,7 +312,7 @@ def _complete_file(path: Path, model) -> bool:  # noqa: ANN001
     return data.matches(model) is None and data.is_complete_for(list(model.motor_ids))
 
 
-def _resume(partial: Path, model) -> CalibrationData | None:  # noqa: ANN001
+def _resume(partial: Path, model) -> CalibrationData | None:
     """The finished steps of an interrupted run that kept a complete calibration aside (None if there are none)."""
     try:
         data = CalibrationData.load(partial)
@@ -321,7 +321,7 @@ def _resume(partial: Path, model) -> CalibrationData | None:  # noqa: ANN001
     return data if data.matches(model) is None else None
 
 
-def _ratios(model, data: CalibrationData) -> None:  # noqa: ANN001
+def _ratios(model, data: CalibrationData) -> None:
     for j, (lo, hi) in zip(JOINT_NAMES, model.rom, strict=True):
         lim = data.motors.get(model.motor_ids[JOINT_INDEX[j]])
         if lim is not None and lim.complete:
@@ -330,7 +330,7 @@ def _ratios(model, data: CalibrationData) -> None:  # noqa: ANN001
             data.ratios.pop(j, None)
 
 
-def _release(hand) -> None:  # noqa: ANN001
+def _release(hand) -> None:
     try:
         if hand.chain is not None and not hand._lost:
             hand.chain.set_torque(False)
@@ -339,7 +339,7 @@ def _release(hand) -> None:  # noqa: ANN001
     hand._torque = False
 
 
-def _check_feetech_offsets(hand, data: CalibrationData) -> None:  # noqa: ANN001
+def _check_feetech_offsets(hand, data: CalibrationData) -> None:
     """A Feetech limit is only valid with the Homing_Offset it was measured with; drop motors whose offset moved."""
     ids = [i for i, lim in data.motors.items() if lim.homing_offset is not None]
     if not ids:
@@ -353,7 +353,7 @@ def _check_feetech_offsets(hand, data: CalibrationData) -> None:  # noqa: ANN001
             data.steps_done = [s.step for s in seq if s.step in data.steps_done and j not in s.joints]
 
 
-def _run_step(hand, data: CalibrationData, todo: Mapping[str, str], n: int, total: int, notify: Progress,  # noqa: ANN001
+def _run_step(hand, data: CalibrationData, todo: Mapping[str, str], n: int, total: int, notify: Progress,
               release_s: float, work: Path) -> None:  # fmt: skip
     model = hand.model
     p = model.calibration
@@ -381,8 +381,17 @@ def _run_step(hand, data: CalibrationData, todo: Mapping[str, str], n: int, tota
                 lim.upper = value
             else:
                 lim.lower = value
-            notify(CalibrationEvent("limit_recorded", n, total, j, i, value,
-                                    f"{j} {'upper' if remaining[i] > 0 else 'lower'} stop at {value:+.4f} rad"))
+            notify(
+                CalibrationEvent(
+                    "limit_recorded",
+                    n,
+                    total,
+                    j,
+                    i,
+                    value,
+                    f"{j} {'upper' if remaining[i] > 0 else 'lower'} stop at {value:+.4f} rad",
+                )
+            )
             if lim.complete:
                 problem = _validate(hand, j, i, lim.lower, lim.upper)  # type: ignore[arg-type]
                 if problem is None:
@@ -390,7 +399,9 @@ def _run_step(hand, data: CalibrationData, todo: Mapping[str, str], n: int, tota
                     if model.family == "feetech":
                         _recentre_feetech(hand, i, data)
                 elif attempt < p.retries:
-                    notify(CalibrationEvent("retry", n, total, j, i, message=f"{j}: {problem}; retrying with more current"))
+                    notify(
+                        CalibrationEvent("retry", n, total, j, i, message=f"{j}: {problem}; retrying with more current")
+                    )
                     retry[i] = remaining[i]
                 else:
                     if remaining[i] > 0:

@@ -165,7 +165,9 @@ class CalibrationData:
         if not isinstance(raw, dict):
             raise CalibrationFileError(f"calibration file {path} does not hold a mapping: {fix}")
         if raw.get("format") != FORMAT:
-            raise CalibrationFileError(f"calibration file {path} has format {raw.get('format')!r}, expected {FORMAT}: {fix}")
+            raise CalibrationFileError(
+                f"calibration file {path} has format {raw.get('format')!r}, expected {FORMAT}: {fix}"
+            )
         try:
             data = cls(
                 hand=str(raw["hand"]), family=str(raw["family"]), side=str(raw["side"]), version=str(raw["version"]),
@@ -176,7 +178,8 @@ class CalibrationData:
             for k, v in (raw.get("motors") or {}).items():
                 lo, hi = v.get("lower"), v.get("upper")
                 lim = MotorLimits(
-                    None if lo is None else float(lo), None if hi is None else float(hi),
+                    None if lo is None else float(lo),
+                    None if hi is None else float(hi),
                     None if v.get("homing_offset") is None else int(v["homing_offset"]),
                 )
                 for name, val in (("lower", lim.lower), ("upper", lim.upper)):

@@ -211,8 +211,14 @@ DXL_HW_OVERLOAD = 0x20
 
 
 def _x_series(
-    *, current_control: bool, temperature_limit: int, max_voltage: int, min_voltage: int, baud_max_code: int,
-    indirect: int, indirect_data: int,
+    *,
+    current_control: bool,
+    temperature_limit: int,
+    max_voltage: int,
+    min_voltage: int,
+    baud_max_code: int,
+    indirect: int,
+    indirect_data: int,
 ) -> tuple[Register, ...]:
     rows = [
         _ro("Model_Number", 0, 2, eeprom=True),
@@ -290,8 +296,15 @@ XC330_T288 = MotorModel(
     family="dynamixel",
     model_number=1220,
     firmware=52,
-    registers=_x_series(current_control=True, temperature_limit=70, max_voltage=140, min_voltage=55, baud_max_code=6,
-                        indirect=20, indirect_data=208),  # Indirect_Address 168..207, Indirect_Data 208..227
+    registers=_x_series(
+        current_control=True,
+        temperature_limit=70,
+        max_voltage=140,
+        min_voltage=55,
+        baud_max_code=6,
+        indirect=20,
+        indirect_data=208,
+    ),  # Indirect_Address 168..207, Indirect_Data 208..227
     table_size=228,
     baud_codes={k: v for k, v in DXL_BAUDS.items() if k <= 6},
     modes=(0, 1, 3, 4, 5, 16),
@@ -303,8 +316,15 @@ XC430_T240BB = MotorModel(
     family="dynamixel",
     model_number=1080,
     firmware=52,
-    registers=_x_series(current_control=False, temperature_limit=80, max_voltage=160, min_voltage=60, baud_max_code=7,
-                        indirect=28, indirect_data=224),  # Indirect_Address 168..223, Indirect_Data 224..251
+    registers=_x_series(
+        current_control=False,
+        temperature_limit=80,
+        max_voltage=160,
+        min_voltage=60,
+        baud_max_code=7,
+        indirect=28,
+        indirect_data=224,
+    ),  # Indirect_Address 168..223, Indirect_Data 224..251
     table_size=252,
     baud_codes=dict(DXL_BAUDS),
     modes=(1, 3, 4, 16),

@@ -106,8 +106,7 @@ def choose_port(ports: Iterable[PortInfo], family: str | None = None, *, option:
             f"or pass {option}{hint}"
         )
     raise PortNotFoundError(
-        f"cannot tell which serial port is the hand ({'; '.join(p.describe() for p in usb)}): choose one with "
-        f"{option}"
+        f"cannot tell which serial port is the hand ({'; '.join(p.describe() for p in usb)}): choose one with {option}"
     )
 
 

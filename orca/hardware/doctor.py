@@ -80,7 +80,14 @@ def diagnose(
 ) -> DoctorReport:
     from orca.hardware.bus import make_bus
     from orca.hardware.calibration_store import CalibrationData, CalibrationFileError, default_calibration_path
-    from orca.hardware.detect import BAUD_CANDIDATES, BusNotFoundError, PortNotFoundError, choose_port, list_ports, probe_bus
+    from orca.hardware.detect import (
+        BAUD_CANDIDATES,
+        BusNotFoundError,
+        PortNotFoundError,
+        choose_port,
+        list_ports,
+        probe_bus,
+    )
     from orca.hardware.link import PortOpenError, latency_timer_ms
 
     rep = DoctorReport()
@@ -251,7 +258,9 @@ def render(rep: DoctorReport) -> str:
     lines = []
     lines.append("serial ports: " + ("; ".join(rep.ports) if rep.ports else "none listed by the OS"))
     if rep.motors:
-        lines.append(f"{'id':>3} {'joint':<11} {'model':<13} {'fw':>3} {'°C':>4} {'V':>5} {'delay µs':>8} {'torque':>6} {'error':>6}")
+        lines.append(
+            f"{'id':>3} {'joint':<11} {'model':<13} {'fw':>3} {'°C':>4} {'V':>5} {'delay µs':>8} {'torque':>6} {'error':>6}"
+        )
         for m in rep.motors:
             t = "-" if m.temperature_c is None else f"{m.temperature_c:.0f}"
             v = "-" if m.voltage_v is None else f"{m.voltage_v:.1f}"
@@ -266,6 +275,10 @@ def render(rep: DoctorReport) -> str:
         s = rep.bus_stats
         lines.append(f"bus: {s.get('transactions', 0)} transactions, {s.get('timeouts', 0)} timeouts, "
                      f"{s.get('corrupt', 0)} corrupt, {s.get('retries', 0)} retries")  # fmt: skip
-    verdict = "no problems found" if not rep.problems else f"{len(rep.errors)} errors, {len(rep.problems) - len(rep.errors)} warnings"
+    verdict = (
+        "no problems found"
+        if not rep.problems
+        else f"{len(rep.errors)} errors, {len(rep.problems) - len(rep.errors)} warnings"
+    )
     lines.append(verdict)
     return "\n".join(lines)

@@ -149,7 +149,9 @@ class OrcaHand(BaseHand):
         self.thermal = ThermalPolicy(
             self.options.thermal_limit_c, self.options.thermal_hysteresis_c, self.options.thermal_hold_all
         )
-        self.overload = OverloadPolicy(self.options.overload_min_interval_s, give_up_after=self.options.overload_give_up_after)
+        self.overload = OverloadPolicy(
+            self.options.overload_min_interval_s, give_up_after=self.options.overload_give_up_after
+        )
         self.stale = StaleReadGuard(self.options.stale_after_s)
         self.events: list[str] = []
         self.on_event: Callable[[str], None] | None = None
@@ -539,7 +541,9 @@ class OrcaHand(BaseHand):
         if self.model.family != "dynamixel":
             return  # Feetech clears its overheat flag by itself once cool
         chain = self._require_chain()
-        latched = [i for i, bits in chain.read_hardware_errors(list(self.motor_ids)).items() if bits & ct.DXL_HW_OVERHEAT]
+        latched = [
+            i for i, bits in chain.read_hardware_errors(list(self.motor_ids)).items() if bits & ct.DXL_HW_OVERHEAT
+        ]
         if not latched:
             return
         state = chain.read_state()
@@ -690,7 +694,6 @@ class OrcaHand(BaseHand):
             self._implausible = self.chain.implausible
         out["implausible_reads"] = float(getattr(self, "_implausible", 0))
         return out
-
 
 
 def __getattr__(name: str) -> Any:

@@ -18,13 +18,13 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from orca.core.motor_state import MotorState  # re-exported: the state of one read lives in the core layer
 from orca.errors import OrcaError
 from orca.hardware import control_table as ct
 from orca.hardware.bus import Bus, SyncResult
+from orca.hardware.control_table import MotorModel
 from orca.hardware.protocol import dynamixel as dxlp
 from orca.hardware.protocol import feetech as ftp
-from orca.hardware.control_table import MotorModel
-from orca.core.motor_state import MotorState  # re-exported: the state of one read lives in the core layer
 
 TWO_PI = 2 * math.pi
 WATCHDOG_UNIT_S = 0.020  # Dynamixel Bus_Watchdog unit
@@ -219,7 +219,7 @@ class MotorChain:
             if split:
                 (self.bus.begin_fast_sync_read if self.fast_read else self.bus.begin_sync_read)(
                     self.ids, addr, length, prefix=prefix
-                )  # fmt: skip
+                )
             else:
                 read = self.bus.fast_sync_read if self.fast_read else self.bus.sync_read
                 res = read(self.ids, addr, length, prefix=prefix)
@@ -333,8 +333,18 @@ class MotorChain:
             self.implausible += bad
         return ok
 
-    def _merge(self, ok: np.ndarray, t: float, pos: np.ndarray, vel: np.ndarray, cur: np.ndarray, load: np.ndarray,
-               temp: np.ndarray, volt: np.ndarray, err: np.ndarray) -> MotorState:
+    def _merge(
+        self,
+        ok: np.ndarray,
+        t: float,
+        pos: np.ndarray,
+        vel: np.ndarray,
+        cur: np.ndarray,
+        load: np.ndarray,
+        temp: np.ndarray,
+        volt: np.ndarray,
+        err: np.ndarray,
+    ) -> MotorState:
         """A state from a read in which only the ``ok`` motors' values count (the others keep their last)."""
         prev = self._last
         if ok.all():

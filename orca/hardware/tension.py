@@ -63,7 +63,7 @@ class TensionReport:
         return "; ".join(f"{j.joint}: {j.verdict} ({j.travel_rad:.2f} rad, baseline {j.baseline_rad:.2f})" for j in bad)
 
 
-def _wind(hand, ids: list[int], direction: int, *, step: float, period: float, window: float, threshold: float,  # noqa: ANN001
+def _wind(hand, ids: list[int], direction: int, *, step: float, period: float, window: float, threshold: float,
           timeout: float) -> dict[int, float | None]:  # fmt: skip
     chain = hand.chain
     mask = np.array([i in ids for i in chain.ids])
@@ -174,7 +174,7 @@ def tension_hand(
     return report
 
 
-def _restore(hand, ids: list[int]) -> None:  # noqa: ANN001
+def _restore(hand, ids: list[int]) -> None:
     try:
         if hand.chain is not None and not hand._lost:
             hand.chain.set_torque(False, ids)

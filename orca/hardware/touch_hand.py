@@ -366,4 +366,3 @@ class OrcaHandTouch(OrcaHand):
             return measured
         q = np.where(np.isfinite(enc), enc, measured.as_array())
         return OrcaJointPositions.from_array(q, model=self.model, rom="clamp")
-

@@ -22,11 +22,11 @@ _EXPORTS: dict[str, str] = {
 __all__ = sorted(_EXPORTS)
 
 if TYPE_CHECKING:  # pragma: no cover
-    from orca.schema.contract import CameraSpec, ObservationContract
     from orca.learn.evaluate import EvalReport, evaluate
     from orca.learn.policy import LeRobotPolicyAdapter
     from orca.learn.stats import wilson_interval
     from orca.learn.train import TrainSettings, train
+    from orca.schema.contract import CameraSpec, ObservationContract
 
 
 def __getattr__(name: str) -> Any:

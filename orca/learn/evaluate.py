@@ -264,12 +264,12 @@ def run_eval(overrides: Sequence[str], *, echo: Callable[[str], None] = print) -
     """``orca eval``: load the policy, build the sink of the composed config, roll out, write the report."""
     from orca.config import compose, load_hand, to_dict
     from orca.errors import OrcaError
-    from orca.schema.contract import ObservationContract
     from orca.learn.policy import LeRobotPolicyAdapter
     from orca.learn.tasks import episode_resetter, task_metrics
     from orca.pipeline import make_component
     from orca.pipeline.component import RunContext
     from orca.pipeline.timing import SimClock
+    from orca.schema.contract import ObservationContract
 
     settings, rest = EvalSettings.split(overrides)
     keys = [o.lstrip("+~").partition("=")[0] for o in rest]

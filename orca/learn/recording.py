@@ -189,8 +189,12 @@ def record(
     recorder.success_fn = success_fn(pipeline.context.task)
 
     sched = Scheduler(
-        pipeline.graph, pipeline.rate_hz, deterministic=pipeline.deterministic, clock=pipeline.context.clock,
-        realtime=pipeline.realtime, wake_on_input=pipeline.wake_on_input,
+        pipeline.graph,
+        pipeline.rate_hz,
+        deterministic=pipeline.deterministic,
+        clock=pipeline.context.clock,
+        realtime=pipeline.realtime,
+        wake_on_input=pipeline.wake_on_input,
     )
     recorder.on_done = sched.request_stop
     live = _Progress(recorder, status and sys.stderr.isatty())

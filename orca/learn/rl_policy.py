@@ -9,10 +9,8 @@ reference simulator.  The deterministic action is brax's: ``tanh`` of the Gaussi
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
 import json
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -73,7 +71,9 @@ class RLPolicy:
         try:
             w = np.load(d / WEIGHTS_FILE)
         except OSError as e:
-            raise OrcaError(f"policy.path: cannot read {d / WEIGHTS_FILE} ({e}): re-export with `orca train-rl`") from None
+            raise OrcaError(
+                f"policy.path: cannot read {d / WEIGHTS_FILE} ({e}): re-export with `orca train-rl`"
+            ) from None
         self.mean, self.std = w["obs_mean"], w["obs_std"]
         self.layers = [(w[f"w{i}"], w[f"b{i}"]) for i in range(int(self.meta["layers"]))]
         act = self.meta.get("activation", "swish")

@@ -46,8 +46,10 @@ def eval_sharded(
         base = [o for o in rest if "." not in o.partition("=")[0] or o.startswith("pipeline.")]
         if "task" not in keys:
             raise OrcaError("orca eval needs a task: add task=<name> (e.g. task=cube)")
-        out = Path(str(compose(base).pipeline.get("output_dir") or "outputs")) / "eval" / time.strftime(
-            "%Y-%m-%d/%H-%M-%S"
+        out = (
+            Path(str(compose(base).pipeline.get("output_dir") or "outputs"))
+            / "eval"
+            / time.strftime("%Y-%m-%d/%H-%M-%S")
         )
     sdir = out / "shards"
     if sdir.exists():
@@ -94,7 +96,9 @@ def join_reports(shard_dirs: Sequence[Path], out: Path) -> EvalReport:
         try:
             data = json.loads(path.read_text())
         except (OSError, ValueError) as e:
-            raise OrcaError(f"{path}: the shard's report is missing or unreadable ({e}): run the command again") from None
+            raise OrcaError(
+                f"{path}: the shard's report is missing or unreadable ({e}): run the command again"
+            ) from None
         head = head or data
         for ep in data["per_episode"]:
             result = EpisodeResult(**ep)

@@ -82,7 +82,9 @@ class WorkerSettings:
                 try:
                     s.workers = int(value)
                 except ValueError:
-                    raise ConfigError(f"workers={value}: expected a whole number of parallel workers, e.g. workers=4") from None
+                    raise ConfigError(
+                        f"workers={value}: expected a whole number of parallel workers, e.g. workers=4"
+                    ) from None
                 if s.workers < 1:
                     raise ConfigError(f"workers={value}: needs at least 1 worker")
             elif key == "launcher":

@@ -19,8 +19,15 @@ from orca.pipeline.scheduler import PipelineError, RunReport, Scheduler
 from orca.pipeline.settings import pipeline_settings
 
 __all__ = [
-    "Pipeline", "build_pipeline", "make_component", "Graph", "GraphError", "PipelineError", "RunReport", "Scheduler",
-]  # fmt: skip
+    "Graph",
+    "GraphError",
+    "Pipeline",
+    "PipelineError",
+    "RunReport",
+    "Scheduler",
+    "build_pipeline",
+    "make_component",
+]
 
 
 @dataclass
@@ -45,8 +52,13 @@ class Pipeline:
         on_status: Callable[[RunReport], None] | None = None,
     ) -> RunReport:
         sched = Scheduler(
-            self.graph, self.rate_hz, deterministic=self.deterministic, clock=self.context.clock, on_status=on_status,
-            realtime=self.realtime, wake_on_input=self.wake_on_input,
+            self.graph,
+            self.rate_hz,
+            deterministic=self.deterministic,
+            clock=self.context.clock,
+            on_status=on_status,
+            realtime=self.realtime,
+            wake_on_input=self.wake_on_input,
         )
         ticks = max_ticks if max_ticks is not None else self.max_ticks
         duration = duration_s if duration_s is not None else self.duration_s

@@ -92,7 +92,7 @@ class RunContext:
 class Inputs(Mapping[str, Any]):
     """The newest value on each input port, and whether it arrived since this node last ran."""
 
-    __slots__ = ("_values", "_fresh")
+    __slots__ = ("_fresh", "_values")
 
     def __init__(self, values: dict[str, Any], fresh: dict[str, bool]) -> None:
         self._values = values

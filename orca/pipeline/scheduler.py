@@ -53,7 +53,7 @@ _MAX_PLAUSIBLE_AGE_S = 60.0
 class _ThreadSlot:
     """Latest-value slot written by a blocking source's thread."""
 
-    __slots__ = ("lock", "values", "seq", "published", "drops", "error", "time")
+    __slots__ = ("drops", "error", "lock", "published", "seq", "time", "values")
 
     def __init__(self) -> None:
         self.lock = threading.Lock()
@@ -381,7 +381,9 @@ class Scheduler:
             slot.value = value
             slot.seq += 1
             slot.time = t
-            slot.origin = origin if origin == origin else self._origin_of(value, t if handed_over is None else handed_over)
+            slot.origin = (
+                origin if origin == origin else self._origin_of(value, t if handed_over is None else handed_over)
+            )
 
     def _tap(self, name: str, rec: Recorder, t: float) -> None:
         for stream in self.graph.taps.get(name, ()):

@@ -39,7 +39,7 @@ class LiveStatus:
     def __call__(self, r: RunReport) -> None:
         self._n += 1
         if self.tty:
-            self.stream.write("\r\x1b[2K" + status_line(r)[: 200])
+            self.stream.write("\r\x1b[2K" + status_line(r)[:200])
             self.stream.flush()
         elif self._n % self.every == 0:
             self.stream.write(status_line(r) + "\n")

@@ -48,7 +48,7 @@ def sleep_until(deadline: float, spin_s: float = 0.001, clock=time.perf_counter)
 class LatencyRing:
     """The last ``size`` samples (seconds) with percentile queries; O(1) append, no allocation per sample."""
 
-    __slots__ = ("_buf", "_n", "_i", "count", "total", "max")
+    __slots__ = ("_buf", "_i", "_n", "count", "max", "total")
 
     def __init__(self, size: int = 4096) -> None:
         self._buf = np.zeros(size, dtype=np.float64)

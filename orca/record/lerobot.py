@@ -90,8 +90,8 @@ class LeRobotRecorder(Recorder):
 
     def __init__(self, config: LeRobotRecorderConfig, context: RunContext) -> None:
         super().__init__(config, context)
-        from orca.schema.contract import ObservationContract
         from orca.record.episodes import EpisodeControl
+        from orca.schema.contract import ObservationContract
 
         self.contract = ObservationContract.from_task(
             context.task, fps=config.fps, cameras=config.cameras, text=config.task_text, tactile=config.tactile
@@ -197,7 +197,9 @@ class LeRobotRecorder(Recorder):
             self._ds = self._resume()
             self._check_existing(self._ds.meta)
         else:
-            if self.root.is_symlink() or (self.root.exists() and any(p for p in self.root.iterdir() if p.name != "images")):
+            if self.root.is_symlink() or (
+                self.root.exists() and any(p for p in self.root.iterdir() if p.name != "images")
+            ):
                 raise ConfigError(
                     f"{self.root} exists and is not a LeRobot dataset: choose another recorder.root or empty it"
                 )
@@ -260,8 +262,10 @@ class LeRobotRecorder(Recorder):
                     "recorder.repo_id, or select the dataset's cameras with recorder.cameras"
                 )
             old = meta.features[key]
-            if tuple(old["shape"]) != tuple(ft["shape"]) or old["dtype"] != ft["dtype"] or (
-                key in ("observation.state", "action") and list(old.get("names") or []) != ft["names"]
+            if (
+                tuple(old["shape"]) != tuple(ft["shape"])
+                or old["dtype"] != ft["dtype"]
+                or (key in ("observation.state", "action") and list(old.get("names") or []) != ft["names"])
             ):
                 raise ConfigError(
                     f"the dataset at {self.root} stores '{key}' as {old['dtype']} {tuple(old['shape'])} but this "

@@ -41,8 +41,11 @@ class McapConfig(ComponentConfig):
     chunk_size: int = Field(256 * 1024, ge=1024, description="bytes per chunk (smaller = less lost on a crash)")
     compression: str = Field("zstd", pattern="^(zstd|lz4|none)$")
     images: bool = Field(True, description="record camera images")
-    format: str = Field("foxglove", pattern="^(foxglove|json)$",
-                        description="foxglove: SDK schemas (3D hand, compressed images) + orca JSON; json: legacy")
+    format: str = Field(
+        "foxglove",
+        pattern="^(foxglove|json)$",
+        description="foxglove: SDK schemas (3D hand, compressed images) + orca JSON; json: legacy",
+    )
     image_format: str = Field("jpeg", pattern="^(jpeg|png)$", description="camera compression (format=foxglove)")
     jpeg_quality: int = Field(85, ge=1, le=100)
     max_pending: int = Field(4096, ge=16, description="values queued for the writer thread before dropping")
@@ -56,7 +59,9 @@ METADATA_NAME = "orca.recording"
 class McapWriter:
     """A thin layer over ``mcap.writer.Writer`` that registers one schema per type and one channel per stream."""
 
-    def __init__(self, path: Path, chunk_size: int = 256 * 1024, compression: str = "zstd", flush_s: float = 0.2) -> None:
+    def __init__(
+        self, path: Path, chunk_size: int = 256 * 1024, compression: str = "zstd", flush_s: float = 0.2
+    ) -> None:
         from mcap.writer import CompressionType, Writer
 
         self.path = path

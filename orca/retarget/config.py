@@ -34,18 +34,23 @@ class KeyVectorConfig(ComponentConfig):
         15, ge=0, description="good frames whose median bone lengths set the per-segment scale (0 = robot's own)"
     )
     refine_window: int = Field(
-        300, ge=0, description="then re-estimate from the median of the last this many good frames, every 30 (0 = never)"
+        300,
+        ge=0,
+        description="then re-estimate from the median of the last this many good frames, every 30 (0 = never)",
     )
     # objective
     scaling: Literal["global", "segment"] = Field(
-        "global", description="global: human key vectors times the robot/human hand length; segment: every human "
-        "bone keeps its direction and takes the robot's bone length, anchored at the robot's knuckles"
+        "global",
+        description="global: human key vectors times the robot/human hand length; segment: every human "
+        "bone keeps its direction and takes the robot's bone length, anchored at the robot's knuckles",
     )
     huber_delta: float = Field(0.01, gt=0, description="Huber threshold (m): quadratic below, linear above")
     tip_weight: float = Field(1.0, ge=0)
     intermediate_weight: float = Field(0.5, ge=0, description="PIP joints and the thumb's IP")
     thumb_mcp_weight: float = Field(
-        0.3, ge=0, description="the thumb's MCP (the Orcahand's metacarpal cannot lie in the palm plane as a human's can)"
+        0.3,
+        ge=0,
+        description="the thumb's MCP (the Orcahand's metacarpal cannot lie in the palm plane as a human's can)",
     )
     direction_weight: float = Field(0.1, ge=0, description="distal segment directions")
     direction_lever: float = Field(0.05, gt=0, description="length (m) that turns a direction error into metres")
@@ -67,7 +72,9 @@ class KeyVectorConfig(ComponentConfig):
         "forearm", description="wrist from the forearm direction when the source gives one, else neutral"
     )
     assumed_fps: float = Field(
-        30.0, gt=0, le=10_000,
+        30.0,
+        gt=0,
+        le=10_000,
         description="frame rate the filters assume when retarget() gets no time t: output depends on inputs only",
     )
 

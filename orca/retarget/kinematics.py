@@ -116,7 +116,7 @@ class HandKinematics:
         return cls._from_robot(urdf.robot, tuple(keypoints), name=path.stem)
 
     @classmethod
-    def _from_robot(cls, robot, keypoints: tuple[str, ...], name: str) -> HandKinematics:  # noqa: C901
+    def _from_robot(cls, robot, keypoints: tuple[str, ...], name: str) -> HandKinematics:
         joint_of = {j.child: j for j in robot.joints}  # child link -> the joint that moves it
         links = {lk.name for lk in robot.links}
         movable = {j.name: j for j in robot.joints if j.type in ("revolute", "continuous")}
@@ -201,7 +201,9 @@ class HandKinematics:
         for i in range(1, len(node_parent)):
             children.setdefault(node_parent[i], []).append(i)
         if any(n != 0 and len(ch) > 1 for n, ch in children.items()):
-            raise OrcaError(f"URDF {name}: the finger joints must form chains, but a joint has several movable children")
+            raise OrcaError(
+                f"URDF {name}: the finger joints must form chains, but a joint has several movable children"
+            )
         chains: list[list[int]] = []
         for first in children.get(0, []):
             chain = [first]

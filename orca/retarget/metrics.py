@@ -41,7 +41,9 @@ PINCH_FINGERS: tuple[str, ...] = FINGERS[1:]
 _HUMAN_TIPS = np.array([8, 12, 16, 20])
 
 
-def robot_points_wrist_frame(kin: HandKinematics, geo: RobotGeometry, q: np.ndarray, names: Sequence[str]) -> np.ndarray:
+def robot_points_wrist_frame(
+    kin: HandKinematics, geo: RobotGeometry, q: np.ndarray, names: Sequence[str]
+) -> np.ndarray:
     """Robot keypoints ``names`` for ``q`` (..., 17), wrist-relative, in the canonical wrist frame (..., n, 3)."""
     p = kin.fk(q)[..., kin.index(names), :]
     return (p - geo.wrist) @ geo.rotation

@@ -20,13 +20,12 @@ y = z × x (thumb side).  Our wrist frame takes its normal from the (wrist, inde
 
 from __future__ import annotations
 
-
 import numpy as np
 
 from orca.core.frames import DegeneratePalmError, wrist_frame_rotation
 from orca.core.types import LANDMARK_NAMES
 
-__all__ = ["BadFrameError", "BoneCalibrator", "HUMAN_BONES", "normalise_landmarks", "bone_lengths", "palm_side_score"]
+__all__ = ["HUMAN_BONES", "BadFrameError", "BoneCalibrator", "bone_lengths", "normalise_landmarks", "palm_side_score"]
 
 
 class BadFrameError(ValueError):

@@ -83,7 +83,9 @@ class Retargeter:
         self.side: Side = side
         self.hand_model = hand_model if hand_model is not None else default_hand_model(side)
         if getattr(self.hand_model, "side", side) != side:
-            raise ConfigError(f"the hand model is a {self.hand_model.side} hand but the retargeter was asked for {side}")
+            raise ConfigError(
+                f"the hand model is a {self.hand_model.side} hand but the retargeter was asked for {side}"
+            )
         self.kinematics = load_kinematics(side, cfg.urdf)
         okin = load_kinematics(side, cfg.urdf, objective_keypoints())
         self.geometry = RobotGeometry(self.kinematics, side)
@@ -95,9 +97,11 @@ class Retargeter:
         self._calibrator = BoneCalibrator(
             cfg.calibration_frames, default=self.geometry.default_bones(), refine_window=cfg.refine_window
         )
-        self._filter = OneEuroFilter(cfg.one_euro.min_cutoff, cfg.one_euro.beta, cfg.one_euro.d_cutoff) if (
-            cfg.one_euro.enabled
-        ) else None
+        self._filter = (
+            OneEuroFilter(cfg.one_euro.min_cutoff, cfg.one_euro.beta, cfg.one_euro.d_cutoff)
+            if (cfg.one_euro.enabled)
+            else None
+        )
         self._lowpass = LowPass(cfg.output_alpha)
         self._x = neutral[1:].copy()  # finger joints, the solver's warm start
         self._last: OrcaJointPositions | None = None

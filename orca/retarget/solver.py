@@ -66,7 +66,7 @@ def solve_lm(
     tol2 = tolerance * tolerance
     converged = False
     it = 0
-    for it in range(1, max_iterations + 1):  # noqa: B007
+    for it in range(1, max_iterations + 1):
         at_lo, at_hi = x <= lower, x >= upper
         # (np.count_nonzero is ~5x cheaper than ndarray.any on a 16-vector; this loop is the hot path)
         free = ~((at_lo & (g > 0)) | (at_hi & (g < 0))) if np.count_nonzero(at_lo | at_hi) else None

@@ -152,8 +152,8 @@ def train_rl(s: RLSettings, *, echo: Callable[[str], None] = print) -> RLResult:
     from flax import linen
     from omegaconf import OmegaConf
 
-    from orca.rl.brax_env import BraxOrcaEnv
     from orca.learn.rl_policy import export_policy
+    from orca.rl.brax_env import BraxOrcaEnv
     from orca.sim.batched.cube import MjxCubeOrientation
     from orca.sim.tasks import parse_task
 
@@ -165,7 +165,9 @@ def train_rl(s: RLSettings, *, echo: Callable[[str], None] = print) -> RLResult:
     if s.resume:
         found = newest_checkpoint(out)
         if found is None:
-            raise OrcaError(f"resume=true but {out / CHECKPOINTS} holds no checkpoint: set output_dir to a train-rl run")
+            raise OrcaError(
+                f"resume=true but {out / CHECKPOINTS} holds no checkpoint: set output_dir to a train-rl run"
+            )
         restore, done_steps = found
         if done_steps >= total:
             echo(f"{out}: already trained {done_steps} of {total} steps; exporting only")
@@ -206,9 +208,9 @@ def train_rl(s: RLSettings, *, echo: Callable[[str], None] = print) -> RLResult:
         echo(f"  {row['steps']:>10d} steps  reward {row['reward']:8.2f}  success {row['success']:.2f}  "
              f"({row['wall_s']:.0f} s)")  # fmt: skip
 
+    import jax.numpy as jnp
     from brax.training.acme import specs
     from brax.training.agents.ppo import checkpoint as ppo_checkpoint
-    import jax.numpy as jnp
 
     ckpt_config = ppo_checkpoint.network_config(
         observation_size=specs.Array((batched.observation_size,), jnp.dtype("float32")),

@@ -145,7 +145,10 @@ _TACTILE = {
         "timestamp": _TIME,
         "fingers": {
             "type": "array",
-            "items": {"type": "object", "properties": {"finger": {"type": "string"}, "fx": _NUM, "fy": _NUM, "fz": _NUM}},
+            "items": {
+                "type": "object",
+                "properties": {"finger": {"type": "string"}, "fx": _NUM, "fy": _NUM, "fz": _NUM},
+            },
         },
         "saturated": {"type": "array", "items": {"type": "string"}},
         "seq": {"type": "integer"},

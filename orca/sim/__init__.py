@@ -7,10 +7,9 @@ does not import mujoco, and the names below load on first use.
 
 from __future__ import annotations
 
-from orca._lazy import lazy_getattr
-
 from typing import TYPE_CHECKING
 
+from orca._lazy import lazy_getattr
 from orca.sim._gl import ensure_gl_backend
 
 ensure_gl_backend()
@@ -35,11 +34,11 @@ _EXPORTS: dict[str, str] = {
 __all__ = sorted([*_EXPORTS, "ENV_IDS"])
 
 if TYPE_CHECKING:  # pragma: no cover
+    from orca.sim.description import hand_description
     from orca.sim.envs.base import OrcaSimEnv
     from orca.sim.envs.cube import OrcaHandLeftCubeOrientation, OrcaHandRightCubeOrientation
     from orca.sim.envs.hand import OrcaHandLeft, OrcaHandRight
     from orca.sim.hand import SimOrcaHand
-    from orca.sim.description import hand_description
     from orca.sim.models import hand_mjcf_path, hand_urdf_path, scene_path
 
 

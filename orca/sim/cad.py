@@ -102,8 +102,9 @@ def _require():
         import fast_simplification
         import trimesh
     except ImportError as e:
-        raise OrcaError(f"deriving the CAD assets needs the `cad` extra ({e.name} is missing): "
-                        "pip install 'orca[cad]'") from None
+        raise OrcaError(
+            f"deriving the CAD assets needs the `cad` extra ({e.name} is missing): pip install 'orca[cad]'"
+        ) from None
     return trimesh, fast_simplification
 
 
@@ -112,8 +113,10 @@ def _source_dir(path: Path) -> Path:
     for cand in (path / "v2" / "models", path / "models", path):
         if (cand / "urdf" / "orcahand_right.urdf").is_file() and (cand / "assets" / "right").is_dir():
             return cand
-    raise OrcaError(f"{path} is not an orcahand_description checkout: expected v2/models/urdf/orcahand_right.urdf "
-                    "and v2/models/assets/right/ under it")
+    raise OrcaError(
+        f"{path} is not an orcahand_description checkout: expected v2/models/urdf/orcahand_right.urdf "
+        "and v2/models/assets/right/ under it"
+    )
 
 
 def _link_frames(models: Path) -> dict[str, np.ndarray]:
@@ -123,8 +126,9 @@ def _link_frames(models: Path) -> dict[str, np.ndarray]:
 
     from orca.sim.description import hand_description
 
-    urdf = yourdfpy.URDF.load(str(models / "urdf" / "orcahand_right.urdf"), load_meshes=False,
-                              build_collision_scene_graph=False)
+    urdf = yourdfpy.URDF.load(
+        str(models / "urdf" / "orcahand_right.urdf"), load_meshes=False, build_collision_scene_graph=False
+    )
     ours = hand_description("right").link_poses()
     base = urdf.base_link
     origins = {}
@@ -135,8 +139,10 @@ def _link_frames(models: Path) -> dict[str, np.ndarray]:
         err = float(np.linalg.norm(t[:3, 3] - ours[link][:3, 3]))
         rot = float(np.abs(t[:3, :3] - ours[link][:3, :3]).max())
         if err > 5e-4 or rot > 1e-2:
-            raise OrcaError(f"link {link}: the source URDF puts it {err * 1000:.2f} mm / {rot:.3f} from the "
-                            "description's frame: the kinematics differ, fix orca/sim/description.py first")
+            raise OrcaError(
+                f"link {link}: the source URDF puts it {err * 1000:.2f} mm / {rot:.3f} from the "
+                "description's frame: the kinematics differ, fix orca/sim/description.py first"
+            )
         origins[link] = np.asarray(urdf.link_map[urdf_link].visuals[0].origin, dtype=float)
     return origins
 
@@ -243,7 +249,9 @@ class _Shape:
         return np.asarray(pts)
 
 
-def _fit_distance(shapes: list[_Shape], cad_pts: np.ndarray, cad_mesh, rng, n: int = FIT_SAMPLES) -> tuple[float, float]:
+def _fit_distance(
+    shapes: list[_Shape], cad_pts: np.ndarray, cad_mesh, rng, n: int = FIT_SAMPLES
+) -> tuple[float, float]:
     """(symmetric Hausdorff distance, median distance) (m) between the union of ``shapes``' surfaces and the CAD
     surface, over samples of both."""
     import trimesh
@@ -302,7 +310,7 @@ def _fit_capsule(pts: np.ndarray, rng) -> _Shape:
         cs = _capsule_samples(a, b, r, 600, np.random.default_rng(1))
         d2, _ = tree.query(cs)
         d = np.concatenate([d1, d2])
-        return float(np.mean(np.sort(d)[-int(0.02 * len(d)):]))  # soft max: the worst 2 %
+        return float(np.mean(np.sort(d)[-int(0.02 * len(d)) :]))  # soft max: the worst 2 %
 
     x0 = np.concatenate([a0, b0, [r0]])
     res = minimize(cost, x0, method="Nelder-Mead", options={"maxiter": 500, "xatol": 1e-5, "fatol": 1e-6})
@@ -339,8 +347,9 @@ def _convex_pieces(trimesh, fs, parts: list, slabs: int) -> list:
             if hull.volume < 1e-9:
                 continue
             if len(hull.vertices) > MAX_HULL_VERTICES:
-                sv, sf = fs.simplify(np.asarray(hull.vertices), np.asarray(hull.faces),
-                                     target_count=2 * MAX_HULL_VERTICES - 4)
+                sv, sf = fs.simplify(
+                    np.asarray(hull.vertices), np.asarray(hull.faces), target_count=2 * MAX_HULL_VERTICES - 4
+                )
                 hull = trimesh.Trimesh(sv, sf).convex_hull
             hulls.append(hull)
     return hulls
@@ -372,7 +381,12 @@ def _shape_json(s: _Shape) -> dict[str, Any]:
         return [round(float(v), 7) for v in np.asarray(a).reshape(-1)]
 
     if s.kind == "capsule":
-        return {"kind": "capsule", "from": r6(s.params["a"]), "to": r6(s.params["b"]), "radius": round(s.params["r"], 7)}
+        return {
+            "kind": "capsule",
+            "from": r6(s.params["a"]),
+            "to": r6(s.params["b"]),
+            "radius": round(s.params["r"], 7),
+        }
     return {"kind": "box", "centre": r6(s.params["centre"]), "rot": r6(s.params["rot"]), "half": r6(s.params["half"])}
 
 
@@ -422,11 +436,23 @@ def derive(source: Path, models: Path, log=print) -> dict[str, Any]:
         fit = {k: round(v[0] * 1000, 2) for k, v in fit_m.items()}
         median = {k: round(v[1] * 1000, 2) for k, v in fit_m.items()}
         com, inertia = _inertia(trimesh, full, desc.link(link).mass)
-        links[link] = {"visual": visual, "primitive": [_shape_json(candidates[best])], "convex": convex,
-                       "com": com, "inertia": inertia, "fit_mm": fit, "median_mm": median}
+        links[link] = {
+            "visual": visual,
+            "primitive": [_shape_json(candidates[best])],
+            "convex": convex,
+            "com": com,
+            "inertia": inertia,
+            "fit_mm": fit,
+            "median_mm": median,
+        }
         log(f"{link:10s} {', '.join(f'{k} {v:.2f} mm' for k, v in fit.items())}")
-    data = {"source": SOURCE, "commit": SOURCE_COMMIT, "licence": "MIT (models/meshes/LICENSE)",
-            "fit_samples": FIT_SAMPLES, "links": links}
+    data = {
+        "source": SOURCE,
+        "commit": SOURCE_COMMIT,
+        "licence": "MIT (models/meshes/LICENSE)",
+        "fit_samples": FIT_SAMPLES,
+        "links": links,
+    }
     (out / "cad.json").write_text(json.dumps(data, indent=1) + "\n")
     licence = src.parent.parent / "LICENSE"
     if licence.is_file():
@@ -436,13 +462,20 @@ def derive(source: Path, models: Path, log=print) -> dict[str, Any]:
 
 def fit_table(data: dict[str, Any]) -> str:
     """The per-link fit (markdown), as docs/sim.md shows it."""
-    rows = ["| link | primitive: max / median (shape) | convex: max / median (pieces) | mesh: max / median (parts) |",
-            "|---|---|---|---|"]
+    rows = [
+        "| link | primitive: max / median (shape) | convex: max / median (pieces) | mesh: max / median (parts) |",
+        "|---|---|---|---|",
+    ]
     for link, d in data["links"].items():
         f, m = d["fit_mm"], d.get("median_mm", {})
-        cells = [f"{f[k]:.1f} / {m.get(k, float('nan')):.1f} ({extra})"
-                 for k, extra in (("primitive", d["primitive"][0]["kind"]), ("convex", len(d["convex"])),
-                                  ("mesh", len(d["visual"])))]
+        cells = [
+            f"{f[k]:.1f} / {m.get(k, float('nan')):.1f} ({extra})"
+            for k, extra in (
+                ("primitive", d["primitive"][0]["kind"]),
+                ("convex", len(d["convex"])),
+                ("mesh", len(d["visual"])),
+            )
+        ]
         rows.append(f"| {link} | {' | '.join(cells)} |")
     return "\n".join(rows)
 

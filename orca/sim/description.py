@@ -96,14 +96,17 @@ class Geom:
             vc, vs = math.pi * r * r * length, 4 / 3 * math.pi * r**3
             mc, ms = mass * vc / (vc + vs), mass * vs / (vc + vs)
             izz = mc * r * r / 2 + ms * 2 * r * r / 5
-            ixx = mc * (length * length / 12 + r * r / 4) + ms * (2 * r * r / 5 + length * length / 4 + 3 * length * r / 8)
+            ixx = mc * (length * length / 12 + r * r / 4) + ms * (
+                2 * r * r / 5 + length * length / 4 + 3 * length * r / 8
+            )
             local = np.diag([ixx, ixx, izz])
         rot = self.pose[:3, :3]
         return rot @ local @ rot.T
 
 
-def capsule(p0, p1, radius: float, rgba=SHELL, collision: bool = False, kind: GeomKind = "capsule",
-            visible: bool = True) -> Geom:
+def capsule(
+    p0, p1, radius: float, rgba=SHELL, collision: bool = False, kind: GeomKind = "capsule", visible: bool = True
+) -> Geom:
     """A capsule (or cylinder) whose segment runs from ``p0`` to ``p1`` (link frame, m)."""
     a, b = np.asarray(p0, dtype=float), np.asarray(p1, dtype=float)
     d = b - a
@@ -458,7 +461,11 @@ def _right() -> HandDescription:
     ordered_joints = [j for j in joints if j.fixed] + [revolute[n] for n in JOINT_NAMES]
     excludes = [("forearm", "carpals"), ("carpals", "thumb_ap")] + [("carpals", f"{f}_pp") for f in FINGERS[1:]]
     return HandDescription(
-        side="right", root="forearm", links=tuple(links), joints=tuple(ordered_joints), frames=tuple(frames),
+        side="right",
+        root="forearm",
+        links=tuple(links),
+        joints=tuple(ordered_joints),
+        frames=tuple(frames),
         contact_excludes=tuple(excludes),
     )
 
@@ -489,8 +496,9 @@ def cad_data() -> dict:
 
     path = models_dir() / "meshes" / "cad.json"
     if not path.is_file():
-        raise OrcaError(f"{path} is missing: derive it with `python -m orca.sim.generate --meshes "
-                        "PATH/TO/orcahand_description`")
+        raise OrcaError(
+            f"{path} is missing: derive it with `python -m orca.sim.generate --meshes PATH/TO/orcahand_description`"
+        )
     return json.loads(path.read_text())
 
 
@@ -536,5 +544,9 @@ def cad_description(side: Side = "right", collision: str = "primitive", inertia:
         links.append(replace(link, geoms=_cad_geoms(link, entry), cad_inertia=cad if inertia == "cad" else None))
     if inertia == "legacy":  # the legacy inertia is the one of the legacy visual shapes: keep it exactly
         links = [replace(x, cad_inertia=base.link(x.name).inertial()) for x in links]
-    return replace(base, links=tuple(links), collision=collision,
-                   contact_excludes=tuple(dict.fromkeys(base.contact_excludes + _CAD_EXCLUDES)))
+    return replace(
+        base,
+        links=tuple(links),
+        collision=collision,
+        contact_excludes=tuple(dict.fromkeys(base.contact_excludes + _CAD_EXCLUDES)),
+    )

@@ -1,9 +1,9 @@
 """Regenerate every file in ``models/`` (hand URDF + MJCF for both sides, and the env scenes) from the description.
 
-    python -m orca.sim.generate           # write models/
-    python -m orca.sim.generate --check   # exit 1 if a committed file differs from what the description gives
-    python -m orca.sim.generate --meshes PATH   # first rederive models/meshes/ from the published CAD (the `cad`
-                                                # extra), then write models/ (PATH: an orcahand_description checkout)
+python -m orca.sim.generate           # write models/
+python -m orca.sim.generate --check   # exit 1 if a committed file differs from what the description gives
+python -m orca.sim.generate --meshes PATH   # first rederive models/meshes/ from the published CAD (the `cad`
+                                            # extra), then write models/ (PATH: an orcahand_description checkout)
 """
 
 from __future__ import annotations
@@ -56,9 +56,14 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[1])
     parser.add_argument("--check", action="store_true", help="compare with the committed files instead of writing")
     parser.add_argument("--out", type=Path, default=None, help="models folder (default: the package's models/)")
-    parser.add_argument("--meshes", type=Path, default=None, metavar="PATH",
-                        help="rederive models/meshes/ (visual meshes, collision sets, inertias, fit) from the CAD in "
-                             "an orcahand_description checkout first (needs the `cad` extra)")
+    parser.add_argument(
+        "--meshes",
+        type=Path,
+        default=None,
+        metavar="PATH",
+        help="rederive models/meshes/ (visual meshes, collision sets, inertias, fit) from the CAD in "
+        "an orcahand_description checkout first (needs the `cad` extra)",
+    )
     args = parser.parse_args(argv)
     from orca.paths import models_dir
 

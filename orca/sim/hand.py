@@ -77,8 +77,9 @@ class SimOrcaHand(BaseHand):
         self._calibration: Any = None
         from orca.hardware.control_table import motor_model
 
-        self._is_load = np.array([motor_model(self.model.motor_models.for_joint(j)).current_unit_ma is None
-                                  for j in JOINT_NAMES])
+        self._is_load = np.array(
+            [motor_model(self.model.motor_models.for_joint(j)).current_unit_ma is None for j in JOINT_NAMES]
+        )
 
     # --- BaseHand primitives ---------------------------------------------------------------------------------
     def _connect(self) -> None:
@@ -287,7 +288,9 @@ class SimOrcaHand(BaseHand):
 
     def calibrate(self, **kwargs: Any) -> Any:
         """No-op (the simulated hand needs no calibration); says so and returns the adopted calibration (None)."""
-        log.info("SimOrcaHand.calibrate(): a simulated hand needs no calibration (joint angles are exact); nothing done")
+        log.info(
+            "SimOrcaHand.calibrate(): a simulated hand needs no calibration (joint angles are exact); nothing done"
+        )
         return self._calibration
 
     def set_calibration(self, data: Any) -> None:
@@ -324,8 +327,9 @@ class SimOrcaHand(BaseHand):
         self._require_sim()
         k = self._ids_to_index(motor_ids)
         ctrl = self.index.ctrl[k]
-        self.mj_data.ctrl[ctrl] = np.clip(self.mj_data.qpos[self.index.qpos[k]], self.index.lower[k],
-                                          self.index.upper[k])
+        self.mj_data.ctrl[ctrl] = np.clip(
+            self.mj_data.qpos[self.index.qpos[k]], self.index.lower[k], self.index.upper[k]
+        )
         self._motor_torque[k] = True
         if not self._torque:
             super().enable_torque()
@@ -387,7 +391,9 @@ class SimOrcaHand(BaseHand):
             self._temp_c, self._temp_t = np.full(len(JOINT_NAMES), p.ambient_c), now
         dt = now - self._temp_t
         i = np.nan_to_num(np.abs(self._load()) * p.hw_max_ma)
-        self._temp_c = p.ambient_c + (self._temp_c - p.ambient_c) * math.exp(-dt / p.cool_tau_s) + p.heat_per_ma2_s * i * i * dt
+        self._temp_c = (
+            p.ambient_c + (self._temp_c - p.ambient_c) * math.exp(-dt / p.cool_tau_s) + p.heat_per_ma2_s * i * i * dt
+        )
         self._temp_t = now
         return self._temp_c.copy()
 
@@ -461,4 +467,4 @@ class SimOrcaHand(BaseHand):
         return f"SimOrcaHand(side={self.model.side}, scene={self.scene}, {state})"
 
 
-__all__ = ["SimOrcaHand", "JOINT_NAMES"]
+__all__ = ["JOINT_NAMES", "SimOrcaHand"]

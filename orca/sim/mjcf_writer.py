@@ -65,12 +65,26 @@ def _add_geom(body, g: Geom, name: str, structure: bool, active: str | None = No
         dclass = "off"
     extra: dict[str, object] = {"group": VISUAL_GROUP} if g.collision and g.visible else {}
     if g.kind == "mesh":
-        body.add("geom", name=name, dclass=dclass, type="mesh", mesh=mesh_asset_name(g.mesh), rgba=list(g.rgba),
-                 **_pose_attrs(g.pose), **extra)
+        body.add(
+            "geom",
+            name=name,
+            dclass=dclass,
+            type="mesh",
+            mesh=mesh_asset_name(g.mesh),
+            rgba=list(g.rgba),
+            **_pose_attrs(g.pose),
+            **extra,
+        )
         return
     body.add(
-        "geom", name=name, dclass=dclass, type=g.kind,
-        size=list(g.size), rgba=list(g.rgba), **_pose_attrs(g.pose), **extra,
+        "geom",
+        name=name,
+        dclass=dclass,
+        type=g.kind,
+        size=list(g.size),
+        rgba=list(g.rgba),
+        **_pose_attrs(g.pose),
+        **extra,
     )
 
 
@@ -115,8 +129,13 @@ def add_defaults(root, cad: bool = False) -> None:
     site.site.set_attributes(group=SITE_GROUP, size=[0.004], rgba=[0.9, 0.2, 0.2, 1.0])
 
 
-def add_hand(root, desc: HandDescription, pos: Sequence[float] = (0.0, 0.0, 0.0),
-             quat: Sequence[float] = (1.0, 0.0, 0.0, 0.0), parent=None) -> object:
+def add_hand(
+    root,
+    desc: HandDescription,
+    pos: Sequence[float] = (0.0, 0.0, 0.0),
+    quat: Sequence[float] = (1.0, 0.0, 0.0, 0.0),
+    parent=None,
+) -> object:
     """Add the hand's bodies (root link at ``pos``/``quat`` in ``parent``, default the worldbody), its actuators
     and contact excludes to ``root``.  Returns the hand's root body element."""
     parent = root.worldbody if parent is None else parent
@@ -134,12 +153,19 @@ def add_hand(root, desc: HandDescription, pos: Sequence[float] = (0.0, 0.0, 0.0)
         else:
             body = bodies[joint.parent].add("body", name=link.name, **_pose_attrs(joint.origin))
             if not joint.fixed:
-                body.add("joint", name=joint.name, type="hinge", axis=list(joint.axis),
-                         range=[joint.lower - HARDSTOP_MARGIN, joint.upper + HARDSTOP_MARGIN])
+                body.add(
+                    "joint",
+                    name=joint.name,
+                    type="hinge",
+                    axis=list(joint.axis),
+                    range=[joint.lower - HARDSTOP_MARGIN, joint.upper + HARDSTOP_MARGIN],
+                )
         bodies[link.name] = body
         com, inertia = link.inertial()
         body.add(
-            "inertial", pos=[float(v) for v in com], mass=link.mass,
+            "inertial",
+            pos=[float(v) for v in com],
+            mass=link.mass,
             fullinertia=[inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2], inertia[1, 2]],
         )
         counts: dict[str | None, int] = {}

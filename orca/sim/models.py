@@ -52,6 +52,8 @@ def scene_path(name: str) -> Path:
     path = models_dir() / "mjcf" / "scenes" / f"{name}.xml"
     if not path.is_file():
         have = sorted(p.stem for p in (models_dir() / "mjcf" / "scenes").glob("*.xml"))
-        raise OrcaError(f"no scene '{name}': available scenes are {', '.join(have) or '(none)'}; "
-                        "regenerate with `python -m orca.sim.generate`")
+        raise OrcaError(
+            f"no scene '{name}': available scenes are {', '.join(have) or '(none)'}; "
+            "regenerate with `python -m orca.sim.generate`"
+        )
     return path

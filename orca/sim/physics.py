@@ -59,12 +59,16 @@ def _pruned_xml(path: Path, visuals: bool, collision: str | None) -> str:
                     parent.remove(geom)
                     continue
                 geom.set("class", "structure" if m.group("link") in STRUCTURE_LINKS else "collision")
-            elif not visuals and (cls == "visual" or (geom.get("contype") == "0" and geom.get("conaffinity") == "0"
-                                                      and geom.get("density") == "0")):
+            elif not visuals and (
+                cls == "visual"
+                or (geom.get("contype") == "0" and geom.get("conaffinity") == "0" and geom.get("density") == "0")
+            ):
                 parent.remove(geom)
     if collision is not None and collision not in have:
-        raise OrcaError(f"this scene has no '{collision}' collision set (it has {', '.join(sorted(have)) or 'none'}): "
-                        "use a generated CAD scene (models/mjcf/scenes) or leave the collision option unset")
+        raise OrcaError(
+            f"this scene has no '{collision}' collision set (it has {', '.join(sorted(have)) or 'none'}): "
+            "use a generated CAD scene (models/mjcf/scenes) or leave the collision option unset"
+        )
     used = {g.get("mesh") for g in root.iter("geom")}
     for asset in root.iter("asset"):
         for mesh in [c for c in asset if c.tag == "mesh" and c.get("name") not in used]:

@@ -1,6 +1,6 @@
 """Pictures of the environments for the docs, drawn by the envs' own headless renderer.
 
-    python -m orca.sim.pictures docs/img        # writes sim_<env>.png (a 3/4 view + the top and wrist cameras)
+python -m orca.sim.pictures docs/img        # writes sim_<env>.png (a 3/4 view + the top and wrist cameras)
 """
 
 from __future__ import annotations

@@ -54,8 +54,14 @@ def _quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 class Randomizer:
     """Keeps a physics model's nominal parameters and applies a :class:`Draw` to it (and to a render model)."""
 
-    def __init__(self, spec: RandomizeSpec, model: Any, hand_ctrl: np.ndarray, hand_dof: np.ndarray,
-                 object_body: int | None = None) -> None:
+    def __init__(
+        self,
+        spec: RandomizeSpec,
+        model: Any,
+        hand_ctrl: np.ndarray,
+        hand_dof: np.ndarray,
+        object_body: int | None = None,
+    ) -> None:
         self.spec = spec
         self.model = model
         self.ctrl, self.dof = hand_ctrl, hand_dof
@@ -70,8 +76,10 @@ class Randomizer:
             self._mass = float(m.body_mass[object_body])
             self._inertia = m.body_inertia[object_body].copy()
             self._object_geoms = np.flatnonzero(m.geom_bodyid == object_body)
-            self._geom = {g: (m.geom_size[g].copy(), m.geom_pos[g].copy(), float(m.geom_rbound[g]),
-                              m.geom_aabb[g].copy()) for g in self._object_geoms}
+            self._geom = {
+                g: (m.geom_size[g].copy(), m.geom_pos[g].copy(), float(m.geom_rbound[g]), m.geom_aabb[g].copy())
+                for g in self._object_geoms
+            }
         self.draw = Draw()
         self._queue: deque[np.ndarray] = deque()
         self._render_nominal: dict[int, Any] = {}
@@ -79,8 +87,15 @@ class Randomizer:
     def sample(self, rng: np.random.Generator, cameras: list[str]) -> Draw:
         s = self.spec
         lat = int(rng.integers(s.action_latency_steps[0], s.action_latency_steps[1] + 1))
-        d = Draw(_u(rng, s.friction), _u(rng, s.object_mass), _u(rng, s.object_size), _u(rng, s.actuator_gain),
-                 _u(rng, s.actuator_force), _u(rng, s.joint_damping), lat)
+        d = Draw(
+            _u(rng, s.friction),
+            _u(rng, s.object_mass),
+            _u(rng, s.object_size),
+            _u(rng, s.actuator_gain),
+            _u(rng, s.actuator_force),
+            _u(rng, s.joint_damping),
+            lat,
+        )
         for cam in cameras:
             d.camera[cam] = (rng.uniform(-s.camera_pos_m, s.camera_pos_m, 3), _small_rotation(rng, s.camera_rot_rad))
         d.light = _u(rng, s.light)
@@ -126,10 +141,15 @@ class Randomizer:
             if object_name is not None:
                 b = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, object_name)
                 geoms = list(np.flatnonzero(model.geom_bodyid == b)) if b >= 0 else []
-            self._render_nominal[key] = (model.cam_pos.copy(), model.cam_quat.copy(), model.light_diffuse.copy(),
-                                         model.light_ambient.copy(), model.vis.headlight.diffuse.copy(),
-                                         model.vis.headlight.ambient.copy(),
-                                         {g: (model.geom_size[g].copy(), model.geom_pos[g].copy()) for g in geoms})
+            self._render_nominal[key] = (
+                model.cam_pos.copy(),
+                model.cam_quat.copy(),
+                model.light_diffuse.copy(),
+                model.light_ambient.copy(),
+                model.vis.headlight.diffuse.copy(),
+                model.vis.headlight.ambient.copy(),
+                {g: (model.geom_size[g].copy(), model.geom_pos[g].copy()) for g in geoms},
+            )
         pos, quat, diffuse, ambient, hd, ha, geoms = self._render_nominal[key]
         d = self.draw
         model.cam_pos[:] = pos

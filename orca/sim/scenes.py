@@ -65,15 +65,47 @@ def _stage(root) -> None:
     root.visual.headlight.set_attributes(ambient=[0.35, 0.35, 0.35], diffuse=[0.45, 0.45, 0.45], specular=[0, 0, 0])
     root.visual.quality.set_attributes(shadowsize=0, offsamples=0)
     root.visual.get_children("global").set_attributes(offwidth=640, offheight=480)
-    root.asset.add("texture", name="sky", type="skybox", builtin="gradient", rgb1=[0.62, 0.72, 0.82],
-                   rgb2=[0.95, 0.96, 0.98], width=32, height=32)
-    root.asset.add("texture", name="grid", type="2d", builtin="checker", rgb1=[0.36, 0.38, 0.42],
-                   rgb2=[0.30, 0.32, 0.36], width=64, height=64)
+    root.asset.add(
+        "texture",
+        name="sky",
+        type="skybox",
+        builtin="gradient",
+        rgb1=[0.62, 0.72, 0.82],
+        rgb2=[0.95, 0.96, 0.98],
+        width=32,
+        height=32,
+    )
+    root.asset.add(
+        "texture",
+        name="grid",
+        type="2d",
+        builtin="checker",
+        rgb1=[0.36, 0.38, 0.42],
+        rgb2=[0.30, 0.32, 0.36],
+        width=64,
+        height=64,
+    )
     root.asset.add("material", name="floor", texture="grid", texrepeat=[8, 8], reflectance=0.0)
-    root.worldbody.add("geom", name="floor", type="plane", size=[0.6, 0.6, 0.02], material="floor",
-                       contype=FLOOR_CONTYPE, conaffinity=FLOOR_CONAFFINITY, group=0)
-    root.worldbody.add("light", name="key", pos=[0.1, -0.2, 0.9], dir=[-0.1, 0.2, -1.0], directional=True,
-                       castshadow=False, diffuse=[0.55, 0.55, 0.55], specular=[0.1, 0.1, 0.1])
+    root.worldbody.add(
+        "geom",
+        name="floor",
+        type="plane",
+        size=[0.6, 0.6, 0.02],
+        material="floor",
+        contype=FLOOR_CONTYPE,
+        conaffinity=FLOOR_CONAFFINITY,
+        group=0,
+    )
+    root.worldbody.add(
+        "light",
+        name="key",
+        pos=[0.1, -0.2, 0.9],
+        dir=[-0.1, 0.2, -1.0],
+        directional=True,
+        castshadow=False,
+        diffuse=[0.55, 0.55, 0.55],
+        specular=[0.1, 0.1, 0.1],
+    )
     palm = palm_world("right")
     eye = palm + np.array([0.015, 0.0, 0.33])
     rot = np.column_stack([(0.0, -1.0, 0.0), (1.0, 0.0, 0.0), (0.0, 0.0, 1.0)])
@@ -85,15 +117,36 @@ def _cube(root, side: Side) -> None:
     start = palm_world(side) + np.array([0.0, 0.0, 0.012 + h + 0.002])
     body = root.worldbody.add("body", name="cube", pos=list(start), quat=[0.0, 1.0, 0.0, 0.0])
     body.add("freejoint", name="cube")
-    body.add("geom", name="cube", type="box", size=[h, h, h], mass=CUBE_MASS, friction=[CUBE_FRICTION, 0.005, 0.0001],
-             rgba=[0.55, 0.55, 0.58, 1.0], group=0, condim=3, priority=1,
-             contype=OBJECT_CONTYPE, conaffinity=OBJECT_CONAFFINITY)
+    body.add(
+        "geom",
+        name="cube",
+        type="box",
+        size=[h, h, h],
+        mass=CUBE_MASS,
+        friction=[CUBE_FRICTION, 0.005, 0.0001],
+        rgba=[0.55, 0.55, 0.58, 1.0],
+        group=0,
+        condim=3,
+        priority=1,
+        contype=OBJECT_CONTYPE,
+        conaffinity=OBJECT_CONAFFINITY,
+    )
     plate = 0.0012
     for colour, (normal, rgba) in CUBE_FACES.items():
         n = np.asarray(normal, dtype=float)
         half = np.where(np.abs(n) > 0, plate, h * 0.86)
-        body.add("geom", name=f"cube_{colour}", type="box", size=list(half), pos=list(n * (h - plate + 0.0002)),
-                 rgba=list(rgba), contype=0, conaffinity=0, group=2, density=0)
+        body.add(
+            "geom",
+            name=f"cube_{colour}",
+            type="box",
+            size=list(half),
+            pos=list(n * (h - plate + 0.0002)),
+            rgba=list(rgba),
+            contype=0,
+            conaffinity=0,
+            group=2,
+            density=0,
+        )
     body.add("site", name="cube_centre", size=[0.003], group=4)
     body.add("site", name="red_face", pos=[0.0, 0.0, h], size=[0.003], group=4)
 

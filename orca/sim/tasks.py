@@ -48,21 +48,29 @@ class RandomizeSpec(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     enabled: bool = False
-    friction: tuple[float, float] = _range(0.7, 1.3)          # sliding friction of every geom
-    object_mass: tuple[float, float] = _range(0.8, 1.2)       # the task object's mass (cube)
-    object_size: tuple[float, float] = _range(0.95, 1.05)     # the task object's size (cube edge)
-    actuator_gain: tuple[float, float] = _range(0.8, 1.2)     # servo position gain kp
-    actuator_force: tuple[float, float] = _range(0.8, 1.2)    # servo force (torque) limit
+    friction: tuple[float, float] = _range(0.7, 1.3)  # sliding friction of every geom
+    object_mass: tuple[float, float] = _range(0.8, 1.2)  # the task object's mass (cube)
+    object_size: tuple[float, float] = _range(0.95, 1.05)  # the task object's size (cube edge)
+    actuator_gain: tuple[float, float] = _range(0.8, 1.2)  # servo position gain kp
+    actuator_force: tuple[float, float] = _range(0.8, 1.2)  # servo force (torque) limit
     joint_damping: tuple[float, float] = _range(0.7, 1.3)
-    action_latency_steps: tuple[int, int] = (0, 2)            # control periods an action waits (inclusive)
-    camera_pos_m: float = Field(0.005, ge=0)                  # ± per axis, every camera
-    camera_rot_rad: float = Field(0.02, ge=0)                 # ± about a random axis, every camera
-    light: tuple[float, float] = _range(0.7, 1.3)             # brightness of the lights and the headlight
+    action_latency_steps: tuple[int, int] = (0, 2)  # control periods an action waits (inclusive)
+    camera_pos_m: float = Field(0.005, ge=0)  # ± per axis, every camera
+    camera_rot_rad: float = Field(0.02, ge=0)  # ± about a random axis, every camera
+    light: tuple[float, float] = _range(0.7, 1.3)  # brightness of the lights and the headlight
 
     @model_validator(mode="after")
     def _ranges(self) -> RandomizeSpec:
-        for name in ("friction", "object_mass", "object_size", "actuator_gain", "actuator_force", "joint_damping",
-                     "light", "action_latency_steps"):
+        for name in (
+            "friction",
+            "object_mass",
+            "object_size",
+            "actuator_gain",
+            "actuator_force",
+            "joint_damping",
+            "light",
+            "action_latency_steps",
+        ):
             lo, hi = getattr(self, name)
             if not 0 <= lo <= hi:
                 raise ValueError(f"{name} must be a range 0 <= lo <= hi, not {[lo, hi]}")

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from orca.sim.description import Geom, HandDescription
 from orca.sim import transforms as tf
+from orca.sim.description import Geom, HandDescription
 
 
 def _geometries(g: Geom, side: str = "right"):
@@ -56,17 +56,27 @@ def build_robot(desc: HandDescription):
                 continue  # URDF has one collision set: the description's default
             for k, (pose, geometry) in enumerate(_geometries(g, desc.side)):
                 if g.collision:
-                    collisions.append(yd.Collision(name=f"{link.name}_collision_{i}_{k}", origin=pose, geometry=geometry))
+                    collisions.append(
+                        yd.Collision(name=f"{link.name}_collision_{i}_{k}", origin=pose, geometry=geometry)
+                    )
                 if g.visible:
                     name = _colour_name(g.rgba)
                     materials.setdefault(name, yd.Material(name=name, color=yd.Color(rgba=np.array(g.rgba))))
                     visuals.append(
-                        yd.Visual(name=f"{link.name}_visual_{i}_{k}", origin=pose, geometry=geometry,
-                                  material=yd.Material(name=name))
+                        yd.Visual(
+                            name=f"{link.name}_visual_{i}_{k}",
+                            origin=pose,
+                            geometry=geometry,
+                            material=yd.Material(name=name),
+                        )
                     )
         links.append(
-            yd.Link(name=link.name, inertial=yd.Inertial(origin=origin, mass=link.mass, inertia=inertia),
-                    visuals=visuals, collisions=collisions)
+            yd.Link(
+                name=link.name,
+                inertial=yd.Inertial(origin=origin, mass=link.mass, inertia=inertia),
+                visuals=visuals,
+                collisions=collisions,
+            )
         )
     joints = []
     for j in desc.joints:
@@ -75,8 +85,13 @@ def build_robot(desc: HandDescription):
         else:
             joints.append(
                 yd.Joint(
-                    name=j.name, type="revolute", parent=j.parent, child=j.child, origin=j.origin,
-                    axis=np.array(j.axis), limit=yd.Limit(effort=1.0, velocity=10.0, lower=j.lower, upper=j.upper),
+                    name=j.name,
+                    type="revolute",
+                    parent=j.parent,
+                    child=j.child,
+                    origin=j.origin,
+                    axis=np.array(j.axis),
+                    limit=yd.Limit(effort=1.0, velocity=10.0, lower=j.lower, upper=j.upper),
                     dynamics=yd.Dynamics(damping=0.1, friction=0.001),
                 )
             )
@@ -95,8 +110,13 @@ def write_urdf(desc: HandDescription, path: Path) -> None:
 
     # yourdfpy tries to resolve mesh paths against the working directory while building; they are relative to the file
     logging.getLogger("yourdfpy.urdf").setLevel(logging.ERROR)
-    urdf = yd.URDF(robot=build_robot(desc), build_scene_graph=False, build_collision_scene_graph=False,
-                   load_meshes=False, load_collision_meshes=False)
+    urdf = yd.URDF(
+        robot=build_robot(desc),
+        build_scene_graph=False,
+        build_collision_scene_graph=False,
+        load_meshes=False,
+        load_collision_meshes=False,
+    )
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(path.suffix + ".tmp")
     urdf.write_xml_file(str(tmp))

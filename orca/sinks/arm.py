@@ -119,8 +119,9 @@ class ArmSink(Sink):
             bad = [c for c in self.config.cameras if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_CAMERA, c) < 0]
             if bad:
                 have = [m.camera(i).name for i in range(m.ncam)]
-                raise ConfigError(f"sink.cameras: no camera {', '.join(bad)} on {self.platform.name}; "
-                                  f"it has {', '.join(have)}")
+                raise ConfigError(
+                    f"sink.cameras: no camera {', '.join(bad)} on {self.platform.name}; it has {', '.join(have)}"
+                )
             w, h = self._image_size()
             self._renderer = mujoco.Renderer(m, h, w)
         self._viewer = None
@@ -148,8 +149,9 @@ class ArmSink(Sink):
 
     @property
     def hand_side(self) -> Side:
-        return self.options.hand_side or (self.ctx.hand.side if self.ctx.hand.side in self.platform.sides
-                                          else self.teleop.hand_side)
+        return self.options.hand_side or (
+            self.ctx.hand.side if self.ctx.hand.side in self.platform.sides else self.teleop.hand_side
+        )
 
     def observe(self, t: float) -> Observation:
         import numpy as np
@@ -157,8 +159,11 @@ class ArmSink(Sink):
         robot = self.teleop.robot
         side = self.hand_side
         arm = robot.arm(side)
-        state = OrcaJointPositions.from_array(robot.hand_q(side), model=self.ctx.hand, rom="clamp") if arm.has_hand \
+        state = (
+            OrcaJointPositions.from_array(robot.hand_q(side), model=self.ctx.hand, rom="clamp")
+            if arm.has_hand
             else OrcaJointPositions({})
+        )
         extras: dict[str, np.ndarray] = {}
         for s, ctrl in self.teleop.controllers.items():
             pos, quat = robot.flange_pose(s)
@@ -178,8 +183,14 @@ class ArmSink(Sink):
             for cam in self.config.cameras:
                 self._renderer.update_scene(robot.data, camera=cam)
                 images[cam] = Image(cam, self._renderer.render(), t)
-        return Observation(state=state, action=self.last_command, time=t, images=images, extras=extras,
-                           task=str(self.ctx.task.get("text", "")))
+        return Observation(
+            state=state,
+            action=self.last_command,
+            time=t,
+            images=images,
+            extras=extras,
+            task=str(self.ctx.task.get("text", "")),
+        )
 
     def reset_episode(self, seed: int, t: float = 0.0) -> None:
         """A new episode: the task's seeded reset (objects placed, robot home) or, without a task, the robot home;

@@ -30,11 +30,19 @@ class RealSinkConfig(ComponentConfig):
     thermal_hysteresis_c: float = Field(10.0, gt=0, description="resume once every motor is this much cooler")
     stale_after_s: float = Field(0.25, gt=0, description="stop when a motor's last good read is older (s)")
     bus_retries: int = Field(2, ge=0, le=10, description="retries of a missing or corrupt reply")
-    bus_watchdog_s: float = Field(0.1, ge=0, le=2.54, description="Dynamixel: motors stop by themselves this long "
-                                  "after the host goes silent (kill -9, crash, pulled cable); 0 = off")
+    bus_watchdog_s: float = Field(
+        0.1,
+        ge=0,
+        le=2.54,
+        description="Dynamixel: motors stop by themselves this long "
+        "after the host goes silent (kill -9, crash, pulled cable); 0 = off",
+    )
     fast_read: bool = Field(True, description="Dynamixel FAST_SYNC_READ (firmware v46+), with fallback")
-    overlap_bus: bool = Field(True, description="split-phase ticks: send goals + the read request at the end of a "
-                              "tick, collect the reply at the next (no wait for the wire; the state is one tick old)")
+    overlap_bus: bool = Field(
+        True,
+        description="split-phase ticks: send goals + the read request at the end of a "
+        "tick, collect the reply at the next (no wait for the wire; the state is one tick old)",
+    )
     max_current_ma: float | None = Field(None, gt=0, description="effort cap per motor (mA); null = the model's")
     move_to_neutral: bool = Field(False, description="move to the neutral pose (clamped, interpolated) at start")
     cameras: dict[str, int | str] | None = Field(
@@ -69,7 +77,11 @@ class RealSink(HandSink):
             bus_watchdog_s=c.bus_watchdog_s,
         )  # fmt: skip
         return OrcaHand(
-            self.ctx.hand, port=c.port, baudrate=c.baudrate, calibration_path=c.calibration_path, options=options,
+            self.ctx.hand,
+            port=c.port,
+            baudrate=c.baudrate,
+            calibration_path=c.calibration_path,
+            options=options,
             option_names=SINK_OPTIONS,
         )
 

@@ -31,8 +31,11 @@ CAMERAS = ("top", "wrist")
 class SimSinkConfig(ComponentConfig):
     scene: str | None = Field(None, description="scene name or MJCF path; None = the task's scene, else hand_<side>")
     viewer: bool = Field(False, description="open MuJoCo's passive viewer (needs a display)")
-    collision: str | None = Field(None, pattern="^(legacy|primitive|convex|mesh)$",
-                                  description="the hand's collision set; None = the task's, else the scene's default")
+    collision: str | None = Field(
+        None,
+        pattern="^(legacy|primitive|convex|mesh)$",
+        description="the hand's collision set; None = the task's, else the scene's default",
+    )
     cameras: list[str] = Field(default_factory=list, description="cameras published as Image ports: top, wrist")
     camera_width: int = Field(224, ge=16, le=1280, description="image width (px)")
     camera_height: int = Field(224, ge=16, le=960, description="image height (px)")
@@ -40,7 +43,8 @@ class SimSinkConfig(ComponentConfig):
     max_catchup_s: float = Field(0.1, gt=0, description="most simulated time one tick may advance (s)")
     tactile: bool = Field(False, description="fingertip touch sensors: Observation.tactile and a 'tactile' port (N)")
     episode_clock: bool = Field(
-        False, description="restart the physics clock at every episode reset, so an episode depends on its seed "
+        False,
+        description="restart the physics clock at every episode reset, so an episode depends on its seed "
         "alone, not on the episodes before it in the same run (sharded recording/evaluation turn it on)",
     )
 
@@ -126,8 +130,9 @@ class SimSink(HandSink):
             rate = self.config.camera_rate_hz
             if rate is None or t - self._last_render >= 1.0 / rate - 1e-9:
                 self._last_render = t
-                frames = self.hand.render_cameras(tuple(self.config.cameras), self.config.camera_width,
-                                                  self.config.camera_height)
+                frames = self.hand.render_cameras(
+                    tuple(self.config.cameras), self.config.camera_width, self.config.camera_height
+                )
                 self._images = {cam: Image(camera=cam, pixels=px, time=t) for cam, px in frames.items()}
                 self.renders += 1
                 out.update(self._images)

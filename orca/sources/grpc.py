@@ -57,12 +57,24 @@ class GrpcSource(StreamSource):
         )
         self.server.start()
         local = is_loopback(self.config.host)
-        where = "this machine only: source.host=0.0.0.0 accepts an operator's machine" if local else (
-            "reachable from the network")
+        where = (
+            "this machine only: source.host=0.0.0.0 accepts an operator's machine"
+            if local
+            else ("reachable from the network")
+        )
         token = "token required" if self.config.token else "no token"
-        tls = ("TLS, client certificates required" if self.config.client_ca else "TLS") if self.config.certfile else (
-            "clear text" + ("" if local else ": the token and the hand stream can be read on the network, pass "
-                            "source.certfile= for TLS"))
+        tls = (
+            ("TLS, client certificates required" if self.config.client_ca else "TLS")
+            if self.config.certfile
+            else (
+                "clear text"
+                + (
+                    ""
+                    if local
+                    else ": the token and the hand stream can be read on the network, pass source.certfile= for TLS"
+                )
+            )
+        )
         print(f"source=grpc listening on {self.config.host}:{self.server.port} ({where}; {token}; {tls})",
               file=sys.stderr)  # fmt: skip
 

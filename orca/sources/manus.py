@@ -21,7 +21,9 @@ from orca.tracking.stream import StreamSource
 
 class ManusConfig(ComponentConfig):
     protocol: Literal["orca", "bidex"] = Field("orca", description="orca = the typed v1 bridge; bidex = SDKClient CSV")
-    endpoint: str | None = Field(None, description="ZeroMQ endpoint; default tcp://127.0.0.1:5570 (orca) / :8000 (bidex)")
+    endpoint: str | None = Field(
+        None, description="ZeroMQ endpoint; default tcp://127.0.0.1:5570 (orca) / :8000 (bidex)"
+    )
     hand: Literal["right", "left"] = "right"
     glove_ids: dict[str, str] = Field(default_factory=dict, description="bidex: {right: <serial>, left: <serial>}")
     bidex_layout: Literal["windows", "linux"] = Field("windows", description="bidex: the SDK's node order")

@@ -74,7 +74,9 @@ class JointPlan:
     @classmethod
     def load(cls, path: Path) -> JointPlan:
         if not path.is_file():
-            raise ConfigError(f"source.plan: no plan file at {path}: give the path of a .npz made by experiments/cube_plan.py")
+            raise ConfigError(
+                f"source.plan: no plan file at {path}: give the path of a .npz made by experiments/cube_plan.py"
+            )
         try:
             with np.load(path, allow_pickle=False) as f:
                 names = tuple(str(n) for n in f["joint_names"])
@@ -82,7 +84,9 @@ class JointPlan:
                 meta = {k: f[k].item() if f[k].ndim == 0 else f[k].tolist() for k in f.files
                         if k not in ("knots", "knot_period_s", "joint_names")}  # fmt: skip
         except (OSError, ValueError, KeyError) as e:
-            raise ConfigError(f"source.plan: {path} is not a joint plan (.npz with knots, knot_period_s, joint_names): {e}") from None
+            raise ConfigError(
+                f"source.plan: {path} is not a joint plan (.npz with knots, knot_period_s, joint_names): {e}"
+            ) from None
         if names != JOINT_NAMES:
             raise ConfigError(f"source.plan: {path} orders its joints {names[:3]}...; plans use orca's canonical order")
         return cls(knots=knots, knot_period_s=period, meta=meta)
@@ -97,7 +101,9 @@ def shipped_plan_path(task: str, side: str) -> Path:
 
 class PlanConfig(ComponentConfig):
     plan: str | None = Field(None, description="plan file (.npz); None = the task's shipped plan (models/plans/)")
-    time_scale: float = Field(1.0, gt=0.1, le=10, description="plays the plan this many times faster (1 = as optimised)")
+    time_scale: float = Field(
+        1.0, gt=0.1, le=10, description="plays the plan this many times faster (1 = as optimised)"
+    )
 
 
 @register("source", "plan")

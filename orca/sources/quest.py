@@ -26,10 +26,16 @@ class QuestConfig(ComponentConfig):
     max_message_bytes: int = Field(64 * 1024, ge=1024, description="close connections that send larger messages")
     certfile: str | None = Field(None, description="PEM certificate: serve https/wss (Wi-Fi headsets need it)")
     keyfile: str | None = Field(None, description="its private key (PEM), if not inside certfile")
-    token: str | None = Field(None, min_length=8, description="session token clients must send (None = a fresh random one)")
+    token: str | None = Field(
+        None, min_length=8, description="session token clients must send (None = a fresh random one)"
+    )
     insecure: bool = Field(False, description="allow a non-loopback host without TLS (the token travels in clear text)")
-    allowed_origins: list[str] = Field(default_factory=list, description="web origins besides the page's own that may open /ws")
-    show_url: bool = Field(True, description="print the URL (with its token) and a QR code of it when the server starts")
+    allowed_origins: list[str] = Field(
+        default_factory=list, description="web origins besides the page's own that may open /ws"
+    )
+    show_url: bool = Field(
+        True, description="print the URL (with its token) and a QR code of it when the server starts"
+    )
 
 
 @register("source", "quest")

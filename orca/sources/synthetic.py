@@ -230,7 +230,11 @@ class SyntheticSource(Source):
         a, r = self.config.wrist_amplitude_m, self.config.wrist_amplitude_rad
         w = 2 * math.pi / 6.0
         pos = np.array(
-            [a * math.sin(w * elapsed), 1.1 + 0.6 * a * math.sin(2 * w * elapsed), -0.35 + 0.5 * a * math.cos(w * elapsed)]
+            [
+                a * math.sin(w * elapsed),
+                1.1 + 0.6 * a * math.sin(2 * w * elapsed),
+                -0.35 + 0.5 * a * math.cos(w * elapsed),
+            ]
         )
         # Palm down, fingers forward: frame x (thumb side) = world -x, y (fingers) = world -z, z (palm) = world -y.
         base = np.array([[-1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, -1.0, 0.0]])

@@ -8,9 +8,9 @@ its old names here, resolved lazily so ``import orca.teleop`` stays cheap and im
 
 from __future__ import annotations
 
-from orca._lazy import lazy_getattr
-
 from typing import TYPE_CHECKING
+
+from orca._lazy import lazy_getattr
 
 _EXPORTS = {
     "run": "orca.api.teleop",

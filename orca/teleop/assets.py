@@ -166,15 +166,17 @@ def resolve_model(path: str | os.PathLike[str] | None = None, sha256: str | None
         return p
     p = Path(path).expanduser()
     if not p.is_file():
-        raise OrcaError(f"model_path {p} does not exist: pass an existing .task file, or omit it and run `{BUILD_COMMAND}`")
+        raise OrcaError(
+            f"model_path {p} does not exist: pass an existing .task file, or omit it and run `{BUILD_COMMAND}`"
+        )
     digest = sha256_of(p)
     if sha256:
         if digest != sha256.lower():
-            raise OrcaError(f"model_path {p} has sha256 {digest}, not the model_sha256 {sha256} you gave: check the file")
+            raise OrcaError(
+                f"model_path {p} has sha256 {digest}, not the model_sha256 {sha256} you gave: check the file"
+            )
     elif digest not in KNOWN_SHA256:
-        raise OrcaError(
-            f"model_path {p} has an unknown sha256 {digest}: pass model_sha256={digest} to trust this file"
-        )
+        raise OrcaError(f"model_path {p} has an unknown sha256 {digest}: pass model_sha256={digest} to trust this file")
     return p
 
 

@@ -78,7 +78,8 @@ class HTSParser:
                 return None
             try:
                 self._wrist[side] = Pose(
-                    position=unity_to_openxr_points(values[:3]), quaternion=unity_to_openxr_quat(values[3:]),
+                    position=unity_to_openxr_points(values[:3]),
+                    quaternion=unity_to_openxr_quat(values[3:]),
                     frame="operator",
                 )
             except ValueError:

@@ -115,8 +115,11 @@ def frame_from_proto(msg, *, source_time: float, receive_time: float, source: st
     wrist = None
     if msg.HasField("wrist_pose"):
         w = msg.wrist_pose
-        wrist = Pose(position=np.array([w.px, w.py, w.pz]), quaternion=np.array([w.qw, w.qx, w.qy, w.qz]),
-                     frame=w.frame or "operator")
+        wrist = Pose(
+            position=np.array([w.px, w.py, w.pz]),
+            quaternion=np.array([w.qw, w.qx, w.qy, w.qz]),
+            frame=w.frame or "operator",
+        )
     return HandFrame(
         landmarks=lm.reshape(21, 3),
         handedness=msg.handedness,

@@ -184,7 +184,7 @@ def parse_bidex(text: str) -> list[tuple[str, np.ndarray]]:
         raise FrameError("shape", f"a Bidex message has {BIDEX_FIELDS} or {2 * BIDEX_FIELDS} fields, got {len(fields)}")
     out = []
     for g in range(len(fields) // BIDEX_FIELDS):
-        chunk = fields[g * BIDEX_FIELDS:(g + 1) * BIDEX_FIELDS]
+        chunk = fields[g * BIDEX_FIELDS : (g + 1) * BIDEX_FIELDS]
         try:
             values = np.array([float(v) for v in chunk[1:]], dtype=np.float64).reshape(25, 7)
         except ValueError:

@@ -254,7 +254,11 @@ class QuestServer:
         self._sockets.add(ws)
         self.counters.add("connections")
         decoder = TelemetryDecoder(
-            self.counters, self.epochs, max_age_s=self.max_age_s, max_rate_hz=self.max_rate_hz, source=self.source,
+            self.counters,
+            self.epochs,
+            max_age_s=self.max_age_s,
+            max_rate_hz=self.max_rate_hz,
+            source=self.source,
             monotonic=self.monotonic,
         )
         self.last_decoder = decoder

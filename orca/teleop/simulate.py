@@ -37,7 +37,9 @@ def hand_local_25(curl: float = 0.3, spread: float = 0.0) -> np.ndarray:
     p = base
     for k, length in enumerate(lengths):
         bend = c * 0.6 * (k + 1)
-        dk = np.array([d[0] * math.cos(bend) - 0.6 * math.sin(bend), d[1] * math.cos(bend), d[2] + 0.5 * math.sin(bend)])
+        dk = np.array(
+            [d[0] * math.cos(bend) - 0.6 * math.sin(bend), d[1] * math.cos(bend), d[2] + 0.5 * math.sin(bend)]
+        )
         dk /= np.linalg.norm(dk)
         p = p + length * dk
         out[2 + k] = p

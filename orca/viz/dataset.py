@@ -96,4 +96,4 @@ def log_dataset(ds: Any, rec: Any, episodes: Sequence[int] | None = None, side: 
                       for c in cams}  # fmt: skip
             hand.value("dataset", Observation(state=state, action=action, images=images, time=t))
             frames += 1
-    return ViewSummary(eps, frames, [c[len("observation.images."):] for c in cams], destination)
+    return ViewSummary(eps, frames, [c[len("observation.images.") :] for c in cams], destination)

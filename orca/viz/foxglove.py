@@ -133,5 +133,8 @@ class FoxgloveView(Recorder):
 
     def stats(self) -> dict[str, float]:
         w = self._worker
-        return {"sent": float(self.sent), "conflated": float(w.dropped if w else 0),
-                "worker_cpu_s": float(w.cpu_s if w else 0)}
+        return {
+            "sent": float(self.sent),
+            "conflated": float(w.dropped if w else 0),
+            "worker_cpu_s": float(w.cpu_s if w else 0),
+        }

@@ -45,7 +45,11 @@ LATENCY_SCHEMA = {
     "description": "Per-node step latency (ms) and the loop's figures, once per status period",
     "additionalProperties": {"type": "number"},
 }
-JSON_SCHEMAS: dict[str, dict[str, Any]] = {JOINTS_STATE: JOINTS_SCHEMA, JOINTS_TARGET: JOINTS_SCHEMA, LATENCY: LATENCY_SCHEMA}
+JSON_SCHEMAS: dict[str, dict[str, Any]] = {
+    JOINTS_STATE: JOINTS_SCHEMA,
+    JOINTS_TARGET: JOINTS_SCHEMA,
+    LATENCY: LATENCY_SCHEMA,
+}
 
 
 def camera_topic(camera: str) -> str:
@@ -83,8 +87,15 @@ def frame_transforms(frames: list[Frame], ns: int):
 def hand_model(scene: HandScene, prefix: str, ns: int, *, tint: tuple[float, float, float] | None = None,
                alpha: float = 1.0):  # fmt: skip
     """One entity per link, in the link's frame (``frame_locked``: it moves with the frame's transforms)."""
-    from foxglove.messages import Color, CubePrimitive, CylinderPrimitive, SceneEntity, SceneUpdate, SpherePrimitive
-    from foxglove.messages import Vector3
+    from foxglove.messages import (
+        Color,
+        CubePrimitive,
+        CylinderPrimitive,
+        SceneEntity,
+        SceneUpdate,
+        SpherePrimitive,
+        Vector3,
+    )
 
     by_link: dict[str, dict[str, Any]] = {}  # link -> SceneEntity's primitive lists (cubes, cylinders, spheres)
     for v in scene.visuals:
@@ -112,8 +123,18 @@ def hand_model(scene: HandScene, prefix: str, ns: int, *, tint: tuple[float, flo
 
 
 def landmarks(frame: HandFrame, ns: int, radius: float = 0.006):
-    from foxglove.messages import Color, LinePrimitive, LinePrimitiveLineType, Point3, Pose, Quaternion
-    from foxglove.messages import SceneEntity, SceneUpdate, SpherePrimitive, Vector3
+    from foxglove.messages import (
+        Color,
+        LinePrimitive,
+        LinePrimitiveLineType,
+        Point3,
+        Pose,
+        Quaternion,
+        SceneEntity,
+        SceneUpdate,
+        SpherePrimitive,
+        Vector3,
+    )
 
     from orca.teleop.mediapipe_hands import HAND_BONES
 

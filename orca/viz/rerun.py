@@ -112,5 +112,8 @@ class RerunView(Recorder):
 
     def stats(self) -> dict[str, float]:
         w = self._worker
-        return {"logged": float(self.logged), "conflated": float(w.dropped if w else 0),
-                "worker_cpu_s": float(w.cpu_s if w else 0)}
+        return {
+            "logged": float(self.logged),
+            "conflated": float(w.dropped if w else 0),
+            "worker_cpu_s": float(w.cpu_s if w else 0),
+        }

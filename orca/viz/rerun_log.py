@@ -49,7 +49,7 @@ class RerunHand:
 
         rec = self.rec
         rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-        for prefix in (["state", "target"] if self.ghost else ["state"]):
+        for prefix in ["state", "target"] if self.ghost else ["state"]:
             for kind, idx in self._kinds.items():
                 vs = [self.scene.visuals[i] for i in idx]
                 colors = [GHOST if prefix == "target" else tuple(int(255 * c) for c in v.rgba) for v in vs]

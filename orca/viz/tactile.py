@@ -41,7 +41,9 @@ def read_tactile(path: Path, topic: str | None = None) -> tuple[np.ndarray, list
     return t - (t[0] if len(t) else 0.0), readings, topic
 
 
-def tactile_figure(times: Sequence[float] | np.ndarray, readings: Sequence[Tactile], out: Path, title: str = "") -> Path:
+def tactile_figure(
+    times: Sequence[float] | np.ndarray, readings: Sequence[Tactile], out: Path, title: str = ""
+) -> Path:
     """Normal force (N) per finger over time: lines on top, a finger x time heat strip below."""
     import matplotlib
 

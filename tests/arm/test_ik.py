@@ -47,7 +47,9 @@ def test_unreachable_target_stays_within_limits_and_gets_as_close_as_it_can(pand
     shoulder = np.array([0.0, 0.0, 0.333])
     # stretched out towards the target: the flange is near full reach, in the target's direction
     assert np.linalg.norm(p - shoulder) > 0.8
-    assert np.dot((p - shoulder) / np.linalg.norm(p - shoulder), (far - shoulder) / np.linalg.norm(far - shoulder)) > 0.97
+    assert (
+        np.dot((p - shoulder) / np.linalg.norm(p - shoulder), (far - shoulder) / np.linalg.norm(far - shoulder)) > 0.97
+    )
 
 
 def test_active_set_keeps_converging_when_a_joint_sits_on_its_limit(panda_model):

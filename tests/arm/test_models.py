@@ -85,7 +85,9 @@ def test_paths_are_plain_and_importing_is_light():
     import subprocess
     import sys
 
-    code = "import sys, orca.arm; assert 'mujoco' not in sys.modules and 'dm_control' not in sys.modules; " \
-           "print(orca.arm.PANDA_RIGHT_MJCF)"
+    code = (
+        "import sys, orca.arm; assert 'mujoco' not in sys.modules and 'dm_control' not in sys.modules; "
+        "print(orca.arm.PANDA_RIGHT_MJCF)"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip().endswith("models/arms/panda_right.xml")

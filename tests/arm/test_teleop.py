@@ -12,9 +12,9 @@ from orca.arm.wrist import OPENXR_TO_ROBOT
 
 @pytest.fixture(scope="module")
 def synthetic():
+    from orca.core.hand_model import default_hand_model
     from orca.pipeline.component import RunContext
     from orca.sources.synthetic import SyntheticConfig, SyntheticSource
-    from orca.core.hand_model import default_hand_model
 
     src = SyntheticSource(SyntheticConfig(), RunContext(hand=default_hand_model()))
     src.start()
@@ -65,7 +65,8 @@ def test_hand_command_reaches_the_hand_servos():
     # joints the command leaves out keep their previous targets (neutral)
     arm = teleop.robot.arm("right")
     assert teleop.robot.data.ctrl[arm.hand_actuators[JOINT_INDEX["middle_mcp"]]] == pytest.approx(
-        arm.hand_home[JOINT_INDEX["middle_mcp"]])
+        arm.hand_home[JOINT_INDEX["middle_mcp"]]
+    )
 
 
 def test_palm_orientation_follows_the_operator_even_when_the_hand_wrist_flexes():

@@ -16,8 +16,9 @@ DT = 0.01
 def _controller(model, **cfg) -> WristController:
     mount = get_platform("panda_right").mount("right")
     ik = DLSIK(model, mount.flange_site, mount.joint_names, rest=mount.arm.home)
-    return WristController(ik, mount.arm.home, mount.arm.velocity, WristControlConfig(**cfg),
-                           shoulder=np.array([0.0, 0.0, 0.333]))
+    return WristController(
+        ik, mount.arm.home, mount.arm.velocity, WristControlConfig(**cfg), shoulder=np.array([0.0, 0.0, 0.333])
+    )
 
 
 def _pose(p, quat=(1.0, 0.0, 0.0, 0.0)) -> Pose:

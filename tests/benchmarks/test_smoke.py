@@ -20,8 +20,17 @@ import pytest
 REPO = Path(__file__).resolve().parents[2]
 SCRIPTS = sorted((REPO / "benchmarks").glob("bench_*.py"))
 #: the ones that take more than ~10 s on 2 cores (lerobot/torch imports, emulator and env processes)
-SLOW = {"bench_cluster.py", "bench_mjx.py", "bench_record.py", "bench_retarget.py", "bench_sim.py", "bench_motors.py",
-        "bench_teleop.py", "bench_noisy_bus.py", "bench_sensing.py"}
+SLOW = {
+    "bench_cluster.py",
+    "bench_mjx.py",
+    "bench_record.py",
+    "bench_retarget.py",
+    "bench_sim.py",
+    "bench_motors.py",
+    "bench_teleop.py",
+    "bench_noisy_bus.py",
+    "bench_sensing.py",
+}
 SMOKE_NOTE = "SMOKE RUN (--smoke)"
 #: smoke runs that start many orca processes (bench_cluster: 7 record/train/eval commands); the rest get 240 s
 TIMEOUT_S = {"bench_cluster.py": 600}

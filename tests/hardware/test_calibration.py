@@ -191,11 +191,26 @@ def test_a_calibration_from_another_hand_is_refused_at_connect(calibration_file,
     hand = OrcaHand(hand="dynamixel", port=emu.port, calibration_path=path)
     hand.connect()  # connecting is fine (`orca calibrate` must still work); driving it with this file is not
     assert not hand.is_calibrated()
-    with pytest.raises(CalibrationFileError, match=r"does not fit this hand: motors .* outside .*another hand.*orca calibrate --force"):
+    with pytest.raises(
+        CalibrationFileError, match=r"does not fit this hand: motors .* outside .*another hand.*orca calibrate --force"
+    ):
         hand.get_joint_position()
     hand.disconnect()
     from orca.cli import main
 
-    assert main(["run", "source=poses", "retargeter=none", "sink=real", f"sink.port={emu.port}",
-                 f"sink.calibration_path={path}", "pipeline.duration_s=0.5", "pipeline.status=false"]) == 2
+    assert (
+        main(
+            [
+                "run",
+                "source=poses",
+                "retargeter=none",
+                "sink=real",
+                f"sink.port={emu.port}",
+                f"sink.calibration_path={path}",
+                "pipeline.duration_s=0.5",
+                "pipeline.status=false",
+            ]
+        )
+        == 2
+    )
     assert not any(m.torque for m in emu.motors)

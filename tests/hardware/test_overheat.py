@@ -29,7 +29,9 @@ def test_a_motor_still_hot_keeps_torque_off_with_a_message_saying_why(calibrated
     emu.set_temperature(9, 66)  # below the firmware's limit, above orca's resume threshold (60 °C)
     hand = OrcaHand(hand="dynamixel", port=emu.port, calibration_path=path)
     hand.connect()
-    with pytest.raises(OrcaError, match=r"motor 9 \(middle_pip\) overheated earlier and is still at 66 °C.*below 60 °C"):
+    with pytest.raises(
+        OrcaError, match=r"motor 9 \(middle_pip\) overheated earlier and is still at 66 °C.*below 60 °C"
+    ):
         hand.enable_torque()
     assert not any(x.torque for x in emu.motors)
     hand.disconnect()

@@ -113,17 +113,33 @@ def test_feetech_sign_magnitude_matches_the_sdk(value):
 def test_control_tables_hold_the_documented_facts():
     x330, x430 = ct.XC330_T288, ct.XC430_T240BB
     assert (x330.model_number, x430.model_number) == (1220, 1080)
-    for name, addr, size in [("Torque_Enable", 64, 1), ("Goal_Position", 116, 4), ("Present_Position", 132, 4),
-                             ("Present_Current", 126, 2), ("Present_Temperature", 146, 1), ("Goal_Current", 102, 2),
-                             ("Current_Limit", 38, 2), ("Return_Delay_Time", 9, 1), ("Status_Return_Level", 68, 1)]:
+    for name, addr, size in [
+        ("Torque_Enable", 64, 1),
+        ("Goal_Position", 116, 4),
+        ("Present_Position", 132, 4),
+        ("Present_Current", 126, 2),
+        ("Present_Temperature", 146, 1),
+        ("Goal_Current", 102, 2),
+        ("Current_Limit", 38, 2),
+        ("Return_Delay_Time", 9, 1),
+        ("Status_Return_Level", 68, 1),
+    ]:
         r = x330[name]
         assert (r.address, r.size) == (addr, size), name
     # the XC430-T240BB has no current control and 126 is its load
     assert not x430.has("Goal_Current") and not x430.has("Current_Limit") and x430["Present_Load"].address == 126
     assert 5 not in x430.modes and 5 in x330.modes
     hls = ct.HLS3915
-    for name, addr in [("Torque_Enable", 40), ("Goal_Position", 42), ("Goal_Torque", 44), ("Present_Position", 56),
-                       ("Present_Temperature", 63), ("Present_Current", 69), ("Homing_Offset", 31), ("Lock", 55)]:
+    for name, addr in [
+        ("Torque_Enable", 40),
+        ("Goal_Position", 42),
+        ("Goal_Torque", 44),
+        ("Present_Position", 56),
+        ("Present_Temperature", 63),
+        ("Present_Current", 69),
+        ("Homing_Offset", 31),
+        ("Lock", 55),
+    ]:
         assert hls[name].address == addr, name
     assert [ct.FEETECH_BAUDS[c] for c in (5, 6, 7)] == [76_800, 57_600, 38_400]
     assert ct.DXL_BAUDS[3] == 1_000_000 and ct.DXL_BAUDS[5] == 3_000_000

@@ -3,7 +3,6 @@ is a read error (counted, never acted on, never passed on)."""
 
 from __future__ import annotations
 
-
 from orca.hardware.hand import OrcaHand
 
 

@@ -50,8 +50,9 @@ def _wait_torqued(emu, proc, n: int = 1, timeout_s: float = 120.0, master: int |
     deadline = time.monotonic() + timeout_s
     while sum(m.torque for m in emu.motors) < n:
         if proc.poll() is not None:
-            raise AssertionError(f"the command ended early (rc {proc.returncode}): "
-                                 f"{_output(master) if master is not None else ''}")
+            raise AssertionError(
+                f"the command ended early (rc {proc.returncode}): {_output(master) if master is not None else ''}"
+            )
         assert time.monotonic() < deadline, "the command never torqued the motors"
         time.sleep(0.02)
 

@@ -253,7 +253,9 @@ def test_orca_record_on_the_real_hand_needs_its_cameras_named():
     from orca.errors import OrcaError
     from orca.learn.recording import recording_overrides
 
-    with pytest.raises(OrcaError, match=r"camera 'top' but sink=real has no camera .*'sink\.cameras=\{top:0,wrist:1\}'"):
+    with pytest.raises(
+        OrcaError, match=r"camera 'top' but sink=real has no camera .*'sink\.cameras=\{top:0,wrist:1\}'"
+    ):
         recording_overrides(["task=cube", "sink=real", "sink.cameras={wrist:0}"])
     out, _ = recording_overrides(["task=cube", "sink=real", "sink.cameras={top:0,wrist:2}", "source=poses"])
     assert "sink.camera_width=224" in out and not any(o.startswith("source=expert") for o in out)

@@ -129,7 +129,9 @@ def test_public_api_step_policy(trained):
 
     policy = LeRobotPolicyAdapter.from_pretrained(trained, device="cpu")
     assert policy.type == "act" and policy.contract.camera_names == ("top", "wrist")
-    cfg = compose(["task=cube", "sink=sim", "sink.cameras=[top,wrist]", "sink.camera_width=64", "sink.camera_height=64"])
+    cfg = compose(
+        ["task=cube", "sink=sim", "sink.cameras=[top,wrist]", "sink.camera_width=64", "sink.camera_height=64"]
+    )
     ctx = RunContext(hand=load_hand(cfg), rate_hz=30, task=to_dict(cfg.task), clock=SimClock(), deterministic=True)
     sink = make_component("sink", to_dict(cfg.sink), ctx)
     sink.start()

@@ -37,7 +37,13 @@ def test_multi_gpu_launch_is_accelerates_documented_form(tmp_path):
     s.check()
     argv = launch_argv(s)
     bindir = Path(sys.executable).parent
-    assert argv[:5] == [str(bindir / "accelerate"), "launch", "--multi_gpu", "--num_processes=4", "--mixed_precision=bf16"]
+    assert argv[:5] == [
+        str(bindir / "accelerate"),
+        "launch",
+        "--multi_gpu",
+        "--num_processes=4",
+        "--mixed_precision=bf16",
+    ]
     assert argv[5] == str(bindir / "lerobot-train") and Path(argv[5]).exists() and Path(argv[0]).exists()
     train_args = argv[6:]
     assert train_args == s.lerobot_args("cuda")  # the same lerobot-train arguments a one-GPU run gets

@@ -45,7 +45,8 @@ def _job(tmp_path, name, code):
 
 
 @pytest.mark.parametrize(
-    "launcher", ["local", "submitit_local", pytest.param("ray", marks=pytest.mark.slow)]  # starts a local Ray: ~1 min
+    "launcher",
+    ["local", "submitit_local", pytest.param("ray", marks=pytest.mark.slow)],  # starts a local Ray: ~1 min
 )
 def test_a_failing_job_is_reported_and_the_others_finish(tmp_path, launcher):
     if launcher != "local":
@@ -66,8 +67,12 @@ def test_a_failing_job_is_reported_and_the_others_finish(tmp_path, launcher):
 
 def test_local_jobs_run_at_the_same_time(tmp_path):
     """Each job waits for the other's file: they only both finish if they run side by side."""
-    wait = ("import pathlib, sys, time; d = pathlib.Path({d!r}); (d / '{me}').write_text('x'); t = time.time()\n"
-            "while not (d / '{other}').exists():\n    time.sleep(0.05)\n    if time.time() - t > 60: sys.exit(3)")
-    jobs = [_job(tmp_path, me, wait.format(d=str(tmp_path), me=me, other=other)) for me, other in (("a", "b"), ("b", "a"))]
+    wait = (
+        "import pathlib, sys, time; d = pathlib.Path({d!r}); (d / '{me}').write_text('x'); t = time.time()\n"
+        "while not (d / '{other}').exists():\n    time.sleep(0.05)\n    if time.time() - t > 60: sys.exit(3)"
+    )
+    jobs = [
+        _job(tmp_path, me, wait.format(d=str(tmp_path), me=me, other=other)) for me, other in (("a", "b"), ("b", "a"))
+    ]
     results = run_jobs(jobs, WorkerSettings(workers=2), echo=lambda m: None)
     assert all(r.ok for r in results), [r.tail() for r in results]

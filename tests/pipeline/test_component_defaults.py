@@ -12,8 +12,8 @@ from pathlib import Path
 import pytest
 from omegaconf import OmegaConf
 
-from orca.pipeline.registry import get
 from orca.paths import conf_dir
+from orca.pipeline.registry import get
 
 GROUPS = {"source": "source", "retargeter": "retargeter", "sink": "sink", "recorder": "recorder", "viz": "recorder"}
 
@@ -59,4 +59,6 @@ def test_yaml_and_config_class_agree(kind, path):
             default = default.model_dump()
         if isinstance(value, str) and "${" in value:
             continue  # an interpolation: resolved from the composed config at run time
-        assert _same(value, default), f"{path.name}: {key} is {value!r} in the YAML but {default!r} in {cls.Config.__name__}"
+        assert _same(value, default), (
+            f"{path.name}: {key} is {value!r} in the YAML but {default!r} in {cls.Config.__name__}"
+        )

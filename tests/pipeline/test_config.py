@@ -11,7 +11,10 @@ BAD = [
     (["sink=simm"], "sink=simm: no such option"),
     (["source=poses", "source.rate_hz=abc"], "source.rate_hz: Input should be a valid number"),
     (["source=poses", "source.rate_hz=-3"], "source.rate_hz: Input should be greater than 0 (got -3)"),
-    (["source=poses", "source.sequence=[fist,wave]"], "source.sequence: unknown pose 'wave'; the hand model knows neutral"),
+    (
+        ["source=poses", "source.sequence=[fist,wave]"],
+        "source.sequence: unknown pose 'wave'; the hand model knows neutral",
+    ),
     (["source=poses", "source.sequnce=[fist]"], "source.sequnce: unknown key (did you mean 'source.sequence'?)"),
     (["sink=mock", "sink.tau_s=-1"], "sink.tau_s: Input should be greater than or equal to 0"),
     (["hand.side=middle"], "hand.side: Input should be 'right' or 'left'"),
@@ -24,8 +27,14 @@ BAD = [
     (["pipeline.deterministic=maybe"], "pipeline.deterministic: Input should be a valid boolean"),
     (["seed=abc"], "seed: must be an integer (got 'abc')"),
     (["pipelin.rate_hz=5"], "pipelin: unknown key (did you mean 'pipeline'?); valid keys are"),
-    (["source=poses", "sink=mock", "pipeline.wiring={sink.command: nowhere.joints}"], "pipeline.wiring entry 'sink.command: nowhere.joints'"),
-    (["source=synthetic", "retargeter=none", "sink=mock"], "sink 'mock' needs OrcaJointPositions but source 'synthetic' gives HandFrame: add retargeter=keyvector"),
+    (
+        ["source=poses", "sink=mock", "pipeline.wiring={sink.command: nowhere.joints}"],
+        "pipeline.wiring entry 'sink.command: nowhere.joints'",
+    ),
+    (
+        ["source=synthetic", "retargeter=none", "sink=mock"],
+        "sink 'mock' needs OrcaJointPositions but source 'synthetic' gives HandFrame: add retargeter=keyvector",
+    ),
     (["source=poses", "source.rate_hz=500"], "source 'poses' asks for 500 Hz but the pipeline ticks at 100 Hz"),
     (["source=replay"], "source.path is required: set source.path=<value>"),
     (["source=replay", "source.path=/nope.mcap"], "source.path: no such file /nope.mcap"),

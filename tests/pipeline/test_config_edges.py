@@ -31,7 +31,9 @@ def test_an_unknown_rom_policy_is_refused_even_in_range():
 
 
 def test_a_retargeter_asked_for_with_a_joint_source_is_not_dropped_silently():
-    with pytest.raises(ConfigError, match=r"retargeter=keyvector has nothing to retarget: source 'poses' .*retargeter=none"):
+    with pytest.raises(
+        ConfigError, match=r"retargeter=keyvector has nothing to retarget: source 'poses' .*retargeter=none"
+    ):
         build_pipeline(compose(["source=poses", "retargeter=keyvector", "sink=mock"]))
     p = build_pipeline(compose(["source=poses", "sink=mock"]))  # the default retargeter is left out, as before
     assert "retargeter" not in p.nodes
@@ -73,7 +75,11 @@ class _Frames(Source):
         from orca.teleop.simulate import mediapipe_local
 
         now = self.ctx.now()
-        return {"hand": hand_frame(mediapipe_local(0.3), "right", source="t", source_time=now, receive_time=now - self.age_s)}
+        return {
+            "hand": hand_frame(
+                mediapipe_local(0.3), "right", source="t", source_time=now, receive_time=now - self.age_s
+            )
+        }
 
     def stop(self):
         self._stopped.set()

@@ -31,7 +31,9 @@ def test_missing_retargeter_names_the_fix(ctx):
 
 def test_two_producers_need_explicit_wiring(ctx):
     nodes = _named(source=Counter(ctx=ctx), other=Counter(ctx=ctx), sink=SlowNode(ctx))
-    with pytest.raises(GraphError, match=r"could come from source.joints, other.joints: choose one with pipeline.wiring"):
+    with pytest.raises(
+        GraphError, match=r"could come from source.joints, other.joints: choose one with pipeline.wiring"
+    ):
         build_graph(nodes)
     g = build_graph(nodes, wiring={"sink.command": "other.joints"})
     assert [e.stream for e in g.edges] == ["other.joints"]

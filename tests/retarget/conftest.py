@@ -44,7 +44,9 @@ def synthetic_frames():
     from orca.pipeline.component import RunContext
     from orca.sources.synthetic import SyntheticConfig, SyntheticSource
 
-    src = SyntheticSource(SyntheticConfig(noise_m=0.0005, wrist_motion=False, cycles=1), RunContext(hand=default_hand_model()))
+    src = SyntheticSource(
+        SyntheticConfig(noise_m=0.0005, wrist_motion=False, cycles=1), RunContext(hand=default_hand_model())
+    )
     src.start()
     frames, t = [], 0.0
     while True:

@@ -74,7 +74,11 @@ def _pinch_check(rt, q, local, fingers, threshold=0.015):
         if f not in fingers:
             continue
         frames = np.flatnonzero(human[:, k] < threshold)
-        bad = [(int(i), round(human[i, k] * 1e3, 1), round(robot[i, k] * 1e3, 1)) for i in frames if robot[i, k] >= threshold]
+        bad = [
+            (int(i), round(human[i, k] * 1e3, 1), round(robot[i, k] * 1e3, 1))
+            for i in frames
+            if robot[i, k] >= threshold
+        ]
         assert not bad, f"thumb→{f}: (frame, human mm, robot mm) {bad}"
         counted[f] = len(frames)
     return counted

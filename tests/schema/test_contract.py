@@ -26,7 +26,11 @@ def test_features_are_17_canonical_joints_and_one_video_per_camera():
     assert c.fps == 30  # the camera rate, not the 100 Hz control rate
     assert f["observation.state"]["names"] == list(JOINT_NAMES) == f["action"]["names"]
     assert f["observation.state"]["shape"] == (17,) and f["observation.state"]["dtype"] == "float32"
-    assert f["observation.images.top"] == {"dtype": "video", "shape": (48, 64, 3), "names": ["height", "width", "channels"]}
+    assert f["observation.images.top"] == {
+        "dtype": "video",
+        "shape": (48, 64, 3),
+        "names": ["height", "width", "channels"],
+    }
     assert set(f) == {"observation.state", "action", "observation.images.top", "observation.images.wrist"}
     assert c.features(video=False)["observation.images.wrist"]["dtype"] == "image"
 

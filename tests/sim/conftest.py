@@ -18,11 +18,14 @@ def hand_models():
 
     out = {}
     for side in ("right", "left"):
-        for key, mjcf, urdf in ((side, hand_mjcf_path, hand_urdf_path),
-                                (f"{side}_cad", hand_cad_mjcf_path, hand_cad_urdf_path)):
+        for key, mjcf, urdf in (
+            (side, hand_mjcf_path, hand_urdf_path),
+            (f"{side}_cad", hand_cad_mjcf_path, hand_cad_urdf_path),
+        ):
             m = mujoco.MjModel.from_xml_path(str(mjcf(side)))
-            u = yourdfpy.URDF.load(str(urdf(side)), load_meshes=False, build_collision_scene_graph=False,
-                                   load_collision_meshes=False)
+            u = yourdfpy.URDF.load(
+                str(urdf(side)), load_meshes=False, build_collision_scene_graph=False, load_collision_meshes=False
+            )
             out[key] = (m, u)
     return out
 

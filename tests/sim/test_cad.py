@@ -46,7 +46,7 @@ def test_fit_table_in_the_docs_is_the_derived_one():
 
     doc = (models_dir().parent / "docs" / "sim.md").read_text()
     i, j = doc.index(FIT_BEGIN), doc.index(FIT_END)
-    assert doc[i + len(FIT_BEGIN):j].strip() == fit_table(cad_data()).strip()
+    assert doc[i + len(FIT_BEGIN) : j].strip() == fit_table(cad_data()).strip()
 
 
 @pytest.mark.parametrize("collision", SETS)

@@ -22,8 +22,8 @@ def _place(env, pos, quat):
     import mujoco
 
     a = env._cube_qpos
-    env.data.qpos[a:a + 3] = pos
-    env.data.qpos[a + 3:a + 7] = quat
+    env.data.qpos[a : a + 3] = pos
+    env.data.qpos[a + 3 : a + 7] = quat
     env.data.qvel[:] = 0
     mujoco.mj_forward(env.model, env.data)
 
@@ -45,7 +45,9 @@ def test_observation_layout(env):
     assert env.evaluate()["dropped"] is False
 
 
-@pytest.mark.parametrize("angle_deg,success", [(0, True), (10, True), (14.5, True), (16, False), (90, False), (180, False)])
+@pytest.mark.parametrize(
+    "angle_deg,success", [(0, True), (10, True), (14.5, True), (16, False), (90, False), (180, False)]
+)
 def test_success_threshold(env, angle_deg, success):
     env.reset(seed=0)
     _place(env, [0.0, 0.0, 0.2], _tilt(math.radians(angle_deg)))
@@ -134,7 +136,10 @@ def test_left_cube_task_is_the_mirror_of_the_right():
     """OrcaHandLeftCubeOrientation-v1: same joint targets, the cube moves as the right task's mirror (y -> -y)."""
     import gymnasium as gym
 
-    right, left = gym.make("OrcaHandRightCubeOrientation-v1").unwrapped, gym.make("OrcaHandLeftCubeOrientation-v1").unwrapped
+    right, left = (
+        gym.make("OrcaHandRightCubeOrientation-v1").unwrapped,
+        gym.make("OrcaHandLeftCubeOrientation-v1").unwrapped,
+    )
     assert left.task.side == "left" and left.observation_space.shape == (51,)
     traj = {}
     for name, env in (("right", right), ("left", left)):

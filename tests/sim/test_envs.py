@@ -27,8 +27,14 @@ def _make(env_id: str, **kw):
     if env_id in gym.registry:
         return gym.make(env_id, **kw)
     return registry.get("env", env_id)(**kw)
-EXPECTED = {"OrcaHandRight-v1": 34, "OrcaHandLeft-v1": 34, "OrcaHandRightCubeOrientation-v1": 51,
-            "OrcaHandLeftCubeOrientation-v1": 51}
+
+
+EXPECTED = {
+    "OrcaHandRight-v1": 34,
+    "OrcaHandLeft-v1": 34,
+    "OrcaHandRightCubeOrientation-v1": 51,
+    "OrcaHandLeftCubeOrientation-v1": 51,
+}
 
 
 def test_the_issue_envs_are_registered():

@@ -27,8 +27,17 @@ def test_same_interface_as_the_mock():
     base_api = {n for n, _ in inspect.getmembers(BaseHand, callable) if not n.startswith("_")}
     for name in base_api:
         assert callable(getattr(SimOrcaHand, name))
-    for name in ("connect", "disconnect", "enable_torque", "disable_torque", "get_joint_position",
-                 "set_joint_positions", "set_neutral_position", "set_named_position", "init_joints"):
+    for name in (
+        "connect",
+        "disconnect",
+        "enable_torque",
+        "disable_torque",
+        "get_joint_position",
+        "set_joint_positions",
+        "set_neutral_position",
+        "set_named_position",
+        "init_joints",
+    ):
         assert hasattr(MockOrcaHand, name) and hasattr(SimOrcaHand, name)
 
 
@@ -63,7 +72,9 @@ def test_interpolated_moves_advance_the_simulation(hand):
     # ring and pinky close fully; index and middle meet the thumb, which folds over them (collisions are on)
     outer = [i for i, j in enumerate(hand.model.joints) if j.split("_")[0] in ("ring", "pinky") and j[-3:] != "abd"]
     np.testing.assert_allclose(q[outer], fist[outer], atol=0.1)
-    flexors = [i for i, j in enumerate(hand.model.joints) if j.endswith(("_mcp", "_pip")) and j.split("_")[0] != "thumb"]
+    flexors = [
+        i for i, j in enumerate(hand.model.joints) if j.endswith(("_mcp", "_pip")) and j.split("_")[0] != "thumb"
+    ]
     hand.set_neutral_position(num_steps=30, step_size=0.01)
     hand.step(30)
     np.testing.assert_allclose(hand.get_joint_positions_array()[flexors], hand.model.neutral[flexors], atol=0.08)

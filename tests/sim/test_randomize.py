@@ -11,8 +11,13 @@ from orca.errors import OrcaError
 
 def _physics(env):
     m = env.model
-    return (m.geom_friction.copy(), m.actuator_gainprm[:17, 0].copy(), m.actuator_forcerange[:17].copy(),
-            m.dof_damping[:17].copy(), m.body_mass.copy())
+    return (
+        m.geom_friction.copy(),
+        m.actuator_gainprm[:17, 0].copy(),
+        m.actuator_forcerange[:17].copy(),
+        m.dof_damping[:17].copy(),
+        m.body_mass.copy(),
+    )
 
 
 def test_off_by_default_changes_nothing():

@@ -23,7 +23,9 @@ def _hand_fraction(env, camera: str) -> float:
     kinds = seg[..., 1]
     is_geom = kinds == int(mujoco.mjtObj.mjOBJ_GEOM)
     hand_bodies = {model.body("carpals").id} | {
-        b for b in range(model.nbody) if model.body(b).name.split("_")[0] in ("thumb", "index", "middle", "ring", "pinky")
+        b
+        for b in range(model.nbody)
+        if model.body(b).name.split("_")[0] in ("thumb", "index", "middle", "ring", "pinky")
     }
     hand = np.zeros_like(is_geom)
     for g in np.unique(geom_ids[is_geom]):

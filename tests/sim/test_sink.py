@@ -14,8 +14,17 @@ DET = ["pipeline.deterministic=true", "pipeline.status=false"]
 
 
 def test_poses_drive_the_simulated_hand():
-    cfg = compose(["source=poses", "sink=sim", "pipeline.max_ticks=150", "source.sequence=[fist]",
-                   "source.transition_s=0.5", "source.hold_s=5", *DET])
+    cfg = compose(
+        [
+            "source=poses",
+            "sink=sim",
+            "pipeline.max_ticks=150",
+            "source.sequence=[fist]",
+            "source.transition_s=0.5",
+            "source.hold_s=5",
+            *DET,
+        ]
+    )
     p = build_pipeline(cfg)
     sink = p.nodes["sink"]
     seen: list[Observation] = []
@@ -40,8 +49,19 @@ def test_poses_drive_the_simulated_hand():
 
 
 def test_cameras_are_image_ports_and_the_cube_task_loads_its_scene():
-    cfg = compose(["source=poses", "sink=sim", "task=cube", "sink.cameras=[top,wrist]", "sink.camera_width=64",
-                   "sink.camera_height=48", "sink.camera_rate_hz=50", "pipeline.max_ticks=6", *DET])
+    cfg = compose(
+        [
+            "source=poses",
+            "sink=sim",
+            "task=cube",
+            "sink.cameras=[top,wrist]",
+            "sink.camera_width=64",
+            "sink.camera_height=48",
+            "sink.camera_rate_hz=50",
+            "pipeline.max_ticks=6",
+            *DET,
+        ]
+    )
     p = build_pipeline(cfg)
     sink = p.nodes["sink"]
     assert sink.output_ports() == {"observation": Observation, "top": Image, "wrist": Image}

@@ -50,7 +50,9 @@ def test_source_restarts_the_plan_on_the_first_tick_after_a_reset(hand_model):
     from orca.core.types import Observation, OrcaJointPositions
     from orca.pipeline.component import Inputs, RunContext
 
-    src = PlanSource(PlanSource.Config(), RunContext(hand=hand_model, rate_hz=30.0, task={"name": "cube", "side": "right"}))
+    src = PlanSource(
+        PlanSource.Config(), RunContext(hand=hand_model, rate_hz=30.0, task={"name": "cube", "side": "right"})
+    )
     plan = src.plan
     pose = OrcaJointPositions.neutral(hand_model)
 
@@ -58,7 +60,9 @@ def test_source_restarts_the_plan_on_the_first_tick_after_a_reset(hand_model):
         obs = Observation(state=pose, time=obs_t)
         return src.step(Inputs({"observation": obs}, {"observation": True}), t)
 
-    np.testing.assert_allclose(tick(0.0, -1.0)["joints"].as_array(), np.clip(plan.at(0.0), hand_model.lower, hand_model.upper))
+    np.testing.assert_allclose(
+        tick(0.0, -1.0)["joints"].as_array(), np.clip(plan.at(0.0), hand_model.lower, hand_model.upper)
+    )
     src.reset_episode(seed=3, t=1.0)
     assert tick(1.0, 1.0) is None  # the observation is from before the reset: the sink holds the reset pose
     out = tick(1.1, 1.05)["joints"].as_array()  # the first tick that sees the reset scene: the plan's start

@@ -37,7 +37,9 @@ def chromium() -> str:
 def iwer_js() -> Path:
     from orca.teleop.assets import cache_dir
 
-    p = Path(os.environ.get("ORCA_IWER_JS") or cache_dir() / "test-deps" / "node_modules" / "iwer" / "build" / "iwer.min.js")
+    p = Path(
+        os.environ.get("ORCA_IWER_JS") or cache_dir() / "test-deps" / "node_modules" / "iwer" / "build" / "iwer.min.js"
+    )
     if not p.is_file():
         pytest.skip(f"npm iwer is not installed ({p}): run scripts/install_test_deps.sh (CI's test setup does)")
     return p

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 import orca.teleop as teleop
-from orca.errors import OrcaError
 from orca.api.teleop import MockHandSink, override
+from orca.errors import OrcaError
 
 from .helpers import TEST_RETARGETER, run_while, server_ready, wait_for
 

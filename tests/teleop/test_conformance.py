@@ -65,8 +65,9 @@ def _feed_grpc(src):
     from orca.teleop.link import HandStreamClient
 
     joints, _m = OperatorHand().world_25(T)
-    frame = hand_frame(webxr_to_mediapipe(joints), "right", source="test", source_time=time.time(), receive_time=0,
-                       world=True)  # an operator-side source that knows the wrist pose: it crosses the link too
+    frame = hand_frame(
+        webxr_to_mediapipe(joints), "right", source="test", source_time=time.time(), receive_time=0, world=True
+    )  # an operator-side source that knows the wrist pose: it crosses the link too
     client = HandStreamClient(f"127.0.0.1:{src.port}")
     client.start()
     client.connected.wait(5)

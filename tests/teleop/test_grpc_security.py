@@ -78,7 +78,9 @@ def test_tls_server_certificate(ctx, pki):
 
 
 def test_tls_client_certificates_when_asked_for(ctx, pki):
-    cfg = GrpcSource.Config(port=0, certfile=str(pki["server"]), keyfile=str(pki["server_key"]), client_ca=str(pki["ca"]))
+    cfg = GrpcSource.Config(
+        port=0, certfile=str(pki["server"]), keyfile=str(pki["server_key"]), client_ca=str(pki["ca"])
+    )
     robot = GrpcSource(cfg, ctx)
     robot.start()
     try:

@@ -51,7 +51,7 @@ def test_left_hand_and_split_tcp_writes(ctx):
         with socket.create_connection(("127.0.0.1", src.port)) as s:
             data = (hts_lines(0.5, "right") + "\n" + hts_lines(0.5, "left") + "\n").encode()
             for i in range(0, len(data), 97):  # TCP may cut lines anywhere
-                s.send(data[i:i + 97])
+                s.send(data[i : i + 97])
                 time.sleep(0.002)
             (frame,) = read_until(src, 1)
     finally:

@@ -9,6 +9,7 @@ from orca.core.frames import DegeneratePalmError
 from orca.core.types import Pose
 from orca.teleop import landmarks as L
 from orca.teleop.simulate import OperatorHand, hand_local_25, mediapipe_local
+
 from .helpers import check_hand_frame
 
 

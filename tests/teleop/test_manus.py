@@ -82,7 +82,7 @@ def test_bad_frames_are_dropped_and_counted(ctx, bridge):
     base = _joined(pub, src)
     good = manus_frame(0.1, sequence=1)
     nan = bytearray(good)
-    nan[M.HEADER.size + 12:M.HEADER.size + 16] = np.float32(np.nan).tobytes()
+    nan[M.HEADER.size + 12 : M.HEADER.size + 16] = np.float32(np.nan).tobytes()
     no_wrist = bytearray(good)
     for i in range(len(MANUS_NODES)):  # relabel every hand-chain node as "other"
         off = M.HEADER.size + i * M.NODE.size + 8
@@ -120,8 +120,11 @@ def test_bidex_csv_in_both_node_layouts(ctx, layout):
     src = _start(ctx, protocol="bidex", bidex_layout=layout, endpoint=f"tcp://127.0.0.1:{port}",
                  glove_ids={"right": "6BB82CE1", "left": "b8852964"})  # fmt: skip
     try:
-        two = bidex_message(0.3, serial="b8852964", side="left", layout=layout) + "," + bidex_message(
-            0.3, serial="6bb82ce1", layout=layout)
+        two = (
+            bidex_message(0.3, serial="b8852964", side="left", layout=layout)
+            + ","
+            + bidex_message(0.3, serial="6bb82ce1", layout=layout)
+        )
         push.send(two.encode())
         (frame,) = read_until(src, 1)
         push.send(bidex_message(0.3, serial="ffffffff", layout=layout).encode())

@@ -136,4 +136,4 @@ def test_preview_drawing_marks_the_hand(video_path, model_path):
     assert drawn.shape == img.shape
     changed = np.any(drawn != cv2.flip(img, 1), axis=2)
     x, y = (dets[0].image[9, :2] * [img.shape[1], img.shape[0]]).astype(int)
-    assert changed.sum() > 500 and changed[y - 6:y + 7, img.shape[1] - 1 - x - 6:img.shape[1] - 1 - x + 7].any()
+    assert changed.sum() > 500 and changed[y - 6 : y + 7, img.shape[1] - 1 - x - 6 : img.shape[1] - 1 - x + 7].any()

@@ -115,7 +115,11 @@ def test_out_of_order_and_late_frames_are_dropped(quest):
 def test_bad_input_is_dropped_and_counted_and_the_server_keeps_serving(quest):
     good = json.loads(webxr_message(0.2))
     nan_text = webxr_message(0.3).replace('"timestamp_ms": 300.0', '"timestamp_ms": NaN')
-    short = dict(good, timestamp_ms=400.0, hands={"right": dict(good["hands"]["right"], joints=good["hands"]["right"]["joints"][:21])})
+    short = dict(
+        good,
+        timestamp_ms=400.0,
+        hands={"right": dict(good["hands"]["right"], joints=good["hands"]["right"]["joints"][:21])},
+    )
     null_joint = json.loads(webxr_message(0.5))
     null_joint["hands"]["right"]["joints"][3][1] = None
     flat = dict(good, timestamp_ms=600.0, hands={"right": dict(good["hands"]["right"], joints=[0.0] * 75)})

@@ -11,8 +11,8 @@ from orca.pipeline import build_pipeline
 from orca.pipeline.component import RunContext
 from orca.record.mcap import McapConfig, McapRecorder
 from orca.sources.replay import read_messages
-from orca.viz.mcap_read import iter_decoded
 from orca.teleop.mediapipe_hands import HAND_BONES
+from orca.viz.mcap_read import iter_decoded
 
 pytest.importorskip("foxglove")
 

@@ -82,7 +82,7 @@ def test_foxglove_server_streams_the_scene_to_a_client():
                 except TimeoutError:
                     continue
                 if isinstance(frame, bytes) and frame[0] == 1:  # MessageData: op, subscription id, log time, data
-                    sub, = struct.unpack_from("<I", frame, 1)
+                    (sub,) = struct.unpack_from("<I", frame, 1)
                     got = (sub, json.loads(frame[13:]))
                     break
             assert got is not None and got[0] == 7

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from orca.core.types import Tactile
-from orca.schema.codec import BY_TYPE
 from orca.record.mcap import McapWriter
+from orca.schema.codec import BY_TYPE
 
 
 def _recording(path, with_tactile=True):

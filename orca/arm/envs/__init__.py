@@ -35,6 +35,10 @@ def register_gym_envs() -> list[str]:
 
     for env_id, task in arm_tasks().items():
         if env_id not in gymnasium.registry:
-            gymnasium.register(id=env_id, entry_point=task.entry_point, max_episode_steps=task.max_episode_steps,
-                               kwargs={"task": task.name})
+            gymnasium.register(
+                id=env_id,
+                entry_point=task.entry_point,
+                max_episode_steps=task.max_episode_steps,
+                kwargs={"task": task.name},
+            )
     return list(arm_tasks())

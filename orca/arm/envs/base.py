@@ -26,7 +26,6 @@ from orca.arm.platforms import Platform, get_platform
 from orca.arm.robot import ArmRobot, platform_mjcf_path
 from orca.sim.viewer import has_display, open_passive_viewer
 
-
 #: ``human`` is offered only where a window can open, so a headless checker never tries it
 RENDER_MODES = (["human"] if has_display() else []) + ["rgb_array"]
 
@@ -95,11 +94,15 @@ class ArmTaskEnv(gym.Env):
             order += [*a.actuators, *a.hand_actuators]
         self._act = np.array(order, dtype=np.intp)
         rng = self.model.actuator_ctrlrange[self._act]
-        self.action_space: spaces.Box = spaces.Box(rng[:, 0].astype(np.float32), rng[:, 1].astype(np.float32), dtype=np.float32)
-        self._qadr = np.concatenate([np.concatenate([self.robot.arm(s).qadr, self.robot.arm(s).hand_qadr])
-                                     for s in self.platform.sides])
-        self._dadr = np.concatenate([np.concatenate([self.robot.arm(s).dadr, self.robot.arm(s).hand_dadr])
-                                     for s in self.platform.sides])
+        self.action_space: spaces.Box = spaces.Box(
+            rng[:, 0].astype(np.float32), rng[:, 1].astype(np.float32), dtype=np.float32
+        )
+        self._qadr = np.concatenate(
+            [np.concatenate([self.robot.arm(s).qadr, self.robot.arm(s).hand_qadr]) for s in self.platform.sides]
+        )
+        self._dadr = np.concatenate(
+            [np.concatenate([self.robot.arm(s).dadr, self.robot.arm(s).hand_dadr]) for s in self.platform.sides]
+        )
         self._palms = [self.robot.arm(s).palm_site for s in self.platform.sides]
         self.bind_task()
         self.robot.reset_home()
@@ -137,7 +140,7 @@ class ArmTaskEnv(gym.Env):
         return 0.0, False, False, {}
 
     # --- gymnasium API ------------------------------------------------------------------------------------------
-    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):  # noqa: ANN201
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
         self.robot.reset_home()
         self.reset_task(self.np_random)
@@ -148,7 +151,7 @@ class ArmTaskEnv(gym.Env):
             self.render()
         return self._observe(), {**info, "is_success": success}
 
-    def step(self, action: np.ndarray):  # noqa: ANN201
+    def step(self, action: np.ndarray):
         a: np.ndarray = np.asarray(action, dtype=np.float64).reshape(-1)
         if a.shape != self.action_space.shape:
             raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
@@ -180,7 +183,7 @@ class ArmTaskEnv(gym.Env):
             out += [a.home, a.hand_home]
         return np.concatenate(out).astype(np.float32)
 
-    def render(self):  # noqa: ANN201
+    def render(self):
         if self.render_mode is None:
             gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array' or 'human'")
             return None

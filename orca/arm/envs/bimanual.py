@@ -44,12 +44,28 @@ class OpenArmBimanualLiftEnv(ArmTaskEnv):
         import mujoco
 
         table = spec.worldbody.add_body(name="table", pos=[TABLE_CENTRE[0], TABLE_CENTRE[1], TABLE_TOP / 2])
-        table.add_geom(name="table", type=mujoco.mjtGeom.mjGEOM_BOX, size=[*TABLE_HALF, TABLE_TOP / 2],
-                       rgba=[0.55, 0.42, 0.3, 1], contype=1, conaffinity=3, friction=[0.8, 0.005, 0.0001])
+        table.add_geom(
+            name="table",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[*TABLE_HALF, TABLE_TOP / 2],
+            rgba=[0.55, 0.42, 0.3, 1],
+            contype=1,
+            conaffinity=3,
+            friction=[0.8, 0.005, 0.0001],
+        )
         box = spec.worldbody.add_body(name="box", pos=[BOX_XY[0], BOX_XY[1], TABLE_TOP + BOX_HALF[2]])
         box.add_freejoint(name="box")
-        box.add_geom(name="box", type=mujoco.mjtGeom.mjGEOM_BOX, size=list(BOX_HALF), rgba=[0.9, 0.6, 0.15, 1],
-                     mass=BOX_MASS, friction=[1.2, 0.005, 0.0001], condim=4, contype=1, conaffinity=3)
+        box.add_geom(
+            name="box",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=list(BOX_HALF),
+            rgba=[0.9, 0.6, 0.15, 1],
+            mass=BOX_MASS,
+            friction=[1.2, 0.005, 0.0001],
+            condim=4,
+            contype=1,
+            conaffinity=3,
+        )
         pos = np.array([1.45, -0.9, 1.05])
         spec.worldbody.add_camera(name="task", pos=pos, xyaxes=look_at(pos, np.array([0.4, 0.0, 0.42])), fovy=45)
 
@@ -60,8 +76,9 @@ class OpenArmBimanualLiftEnv(ArmTaskEnv):
 
     def reset_task(self, rng: np.random.Generator) -> None:
         xy = BOX_XY + rng.uniform(-0.02, 0.02, 2)
-        self.set_free_body(self._box_joint, np.array([xy[0], xy[1], TABLE_TOP + BOX_HALF[2]]),
-                           yaw_quat(rng.uniform(-0.17, 0.17)))
+        self.set_free_body(
+            self._box_joint, np.array([xy[0], xy[1], TABLE_TOP + BOX_HALF[2]]), yaw_quat(rng.uniform(-0.17, 0.17))
+        )
 
     def _sides(self) -> dict[str, np.ndarray]:
         """Middle of the box faces the left (+y) and right (−y) hands should press on, in the world."""
@@ -73,8 +90,9 @@ class OpenArmBimanualLiftEnv(ArmTaskEnv):
         p, q = self.body_pose(self._box)
         dadr = self.model.jnt_dofadr[self._box_joint]
         v = self.data.qvel[dadr : dadr + 3]
-        return np.concatenate([p, q, v, p - self.data.site_xpos[self._palm["left"]],
-                               p - self.data.site_xpos[self._palm["right"]]])
+        return np.concatenate(
+            [p, q, v, p - self.data.site_xpos[self._palm["left"]], p - self.data.site_xpos[self._palm["right"]]]
+        )
 
     def evaluate(self) -> tuple[float, bool, bool, dict[str, Any]]:
         p = self.data.xpos[self._box]
@@ -84,8 +102,14 @@ class OpenArmBimanualLiftEnv(ArmTaskEnv):
         off_table = bool(np.any(np.abs(p[:2] - TABLE_CENTRE) > TABLE_HALF))
         failed = p[2] < TABLE_TOP - 0.02 or (off_table and p[2] < TABLE_TOP + BOX_HALF[2])
         sides = self._sides()
-        reach = float(np.mean([1.0 - np.tanh(10.0 * np.linalg.norm(self.data.site_xpos[self._palm[s]] - sides[s]))
-                               for s in ("left", "right")]))
+        reach = float(
+            np.mean(
+                [
+                    1.0 - np.tanh(10.0 * np.linalg.norm(self.data.site_xpos[self._palm[s]] - sides[s]))
+                    for s in ("left", "right")
+                ]
+            )
+        )
         lift = float(np.clip(rise / LIFT, 0.0, 1.0))
         reward = 0.3 * reach + 0.7 * lift + (1.0 if success else 0.0)
         return float(reward), bool(success), bool(failed), {"rise": rise, "tilt": angle, "success": success}

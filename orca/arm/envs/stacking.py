@@ -47,13 +47,22 @@ class PandaCubeStackingEnv(ArmTaskEnv):
     def build_task(self, spec: Any) -> None:
         import mujoco
 
-        for name, rgba, y in (("red_cube", (0.85, 0.15, 0.12, 1), -SPACING / 2), ("blue_cube", (0.15, 0.3, 0.85, 1),
-                                                                                    SPACING / 2)):
+        for name, rgba, y in (
+            ("red_cube", (0.85, 0.15, 0.12, 1), -SPACING / 2),
+            ("blue_cube", (0.15, 0.3, 0.85, 1), SPACING / 2),
+        ):
             body = spec.worldbody.add_body(name=name, pos=[CENTRE[0], y, EDGE / 2])
             body.add_freejoint(name=name)
             body.add_geom(
-                name=name, type=mujoco.mjtGeom.mjGEOM_BOX, size=[EDGE / 2] * 3, rgba=list(rgba), mass=MASS,
-                friction=[1.0, 0.005, 0.0001], condim=4, contype=1, conaffinity=3,
+                name=name,
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=[EDGE / 2] * 3,
+                rgba=list(rgba),
+                mass=MASS,
+                friction=[1.0, 0.005, 0.0001],
+                condim=4,
+                contype=1,
+                conaffinity=3,
             )
         pos = np.array([1.35, -0.95, 0.95])
         spec.worldbody.add_camera(name="task", pos=pos, xyaxes=look_at(pos, np.array([0.32, 0.0, 0.3])), fovy=45)
@@ -83,9 +92,7 @@ class PandaCubeStackingEnv(ArmTaskEnv):
         planar = float(np.linalg.norm(red[:2] - blue[:2]))
         stacked_z = abs(float(red[2] - blue[2]) - EDGE)
         success = planar < 0.02 and stacked_z < 0.01 and speed < 0.05 and tilt(self.data.xquat[self._blue]) < 0.175
-        failed = any(
-            abs(p[0] - CENTRE[0]) > 0.45 or abs(p[1] - CENTRE[1]) > 0.6 or p[2] < -0.05 for p in (red, blue)
-        )
+        failed = any(abs(p[0] - CENTRE[0]) > 0.45 or abs(p[1] - CENTRE[1]) > 0.6 or p[2] < -0.05 for p in (red, blue))
         reach = 1.0 - np.tanh(10.0 * float(np.linalg.norm(self._palm() - red)))
         lifted = float(red[2] > EDGE / 2 + 0.02)
         place = 1.0 - np.tanh(10.0 * float(np.linalg.norm(red - self._goal())))

@@ -108,8 +108,11 @@ class DynamixelLogic(_Logic):
         if m is None:
             return out
         if inst == dxl.PING:
-            out.replies.append(self._status(m, 0, bytes((m.model.model_number & 0xFF, m.model.model_number >> 8,
-                                                         m.get("Firmware_Version")))))
+            out.replies.append(
+                self._status(
+                    m, 0, bytes((m.model.model_number & 0xFF, m.model.model_number >> 8, m.get("Firmware_Version")))
+                )
+            )
         elif inst == dxl.READ:
             if len(p) != 4:
                 err, data = dxl.ERR_DATA_LENGTH, b""
@@ -161,9 +164,13 @@ class DynamixelLogic(_Logic):
             for i in sorted(self.ids()):
                 m = self.lookup(i)
                 if m is not None:
-                    out.replies.append(self._status(m, 0, bytes((m.model.model_number & 0xFF,
-                                                                 m.model.model_number >> 8,
-                                                                 m.get("Firmware_Version")))))
+                    out.replies.append(
+                        self._status(
+                            m,
+                            0,
+                            bytes((m.model.model_number & 0xFF, m.model.model_number >> 8, m.get("Firmware_Version"))),
+                        )
+                    )
         elif inst in (dxl.SYNC_READ, dxl.FAST_SYNC_READ):
             if len(p) < 5:
                 return

@@ -26,12 +26,19 @@ from dataclasses import dataclass
 from orca.hardware import control_table as ct
 from orca.hardware.control_table import MotorModel, Register
 
-
 _DXL_PRESENT = struct.Struct("<hhii")  # Present_PWM 124, Present_Current/Load 126, Velocity 128, Position 132
 _FT_POS = struct.Struct("<HHH")  # Present_Position 56, Present_Speed 58, Present_Load 60
 _FT_U16 = struct.Struct("<H")  # Present_Current 69
-_PRESENT_NAMES = ("Present_PWM", "Present_Current", "Present_Load", "Present_Velocity", "Present_Position",
-                  "Present_Speed", "Present_Temperature", "Moving")
+_PRESENT_NAMES = (
+    "Present_PWM",
+    "Present_Current",
+    "Present_Load",
+    "Present_Velocity",
+    "Present_Position",
+    "Present_Speed",
+    "Present_Temperature",
+    "Moving",
+)
 
 
 #: Bus_Watchdog reads this (-1) after it stopped the motor; writing 0 clears it
@@ -259,7 +266,9 @@ class EmulatedMotor:
         if self.family == "dynamixel":
             pwm = min(self.get("PWM_Limit"), abs(self.get("Goal_PWM"))) / 885.0
             cap = hw * pwm
-            if self.mode in (ct.DXL_MODE_CURRENT_BASED_POSITION, ct.DXL_MODE_CURRENT) and self.model.has("Goal_Current"):
+            if self.mode in (ct.DXL_MODE_CURRENT_BASED_POSITION, ct.DXL_MODE_CURRENT) and self.model.has(
+                "Goal_Current"
+            ):
                 unit = self.model.current_unit_ma or 1.0
                 cap = min(cap, abs(self.get("Goal_Current")) * unit, self.get("Current_Limit") * unit)
             return cap

@@ -151,9 +151,7 @@ class Emulator:
             self.motors.append(m)
             self.joint_of[spec.motor_id] = spec.joint
         self._by_id: dict[int, EmulatedMotor] = {}
-        self.logic = (DynamixelLogic if family == "dynamixel" else FeetechLogic)(
-            self._lookup, self._ids, self._reboot
-        )
+        self.logic = (DynamixelLogic if family == "dynamixel" else FeetechLogic)(self._lookup, self._ids, self._reboot)
         self._master: int | None = None
         self._slave: int | None = None
         self.port = ""

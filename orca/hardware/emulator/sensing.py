@@ -260,7 +260,9 @@ class SensingBoard:
             mode = self.auto_mode
         res, tax = bool(mode & p.AUTO_RESULTANT), bool(mode & p.AUTO_TAXELS)
         taxels = self.taxel_forces(forces) if tax else None
-        return p.auto_frame(p.AUTO_TACTILE, p.encode_tactile_payload(fingers, forces, taxels, resultant=res, taxels=tax))
+        return p.auto_frame(
+            p.AUTO_TACTILE, p.encode_tactile_payload(fingers, forces, taxels, resultant=res, taxels=tax)
+        )
 
     def info(self) -> p.BoardInfo:
         return p.BoardInfo("sensor", self.side, 2, 12, "EMU-0001", "e0e0e0e0", p.CONFIG_OF_VARIANT[self.variant])

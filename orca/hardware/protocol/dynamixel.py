@@ -131,7 +131,6 @@ def status_size(nparams: int) -> int:
     return 11 + nparams
 
 
-
 def fast_status(entries: list[tuple[int, int, bytes]]) -> bytes:
     """A FAST_SYNC_READ / FAST_BULK_READ reply: one packet from ID 0xFE carrying (err, id, data) per motor.
 

@@ -55,7 +55,6 @@ def status_size(nparams: int) -> int:
     return 6 + nparams
 
 
-
 @dataclass(frozen=True, slots=True)
 class Packet:
     """A parsed packet: ``first`` is INST for instructions and ERR for status packets."""

@@ -56,7 +56,11 @@ class JointTrim:
                   correction_max: float | np.ndarray | None = None) -> None:  # fmt: skip
         """Scalars broadcast; arrays are per joint.  All must be finite and >= 0 (validated before any is set)."""
         new = []
-        for name, value, old in (("kp", kp, self.kp), ("ki", ki, self.ki), ("correction_max", correction_max, self.cmax)):
+        for name, value, old in (
+            ("kp", kp, self.kp),
+            ("ki", ki, self.ki),
+            ("correction_max", correction_max, self.cmax),
+        ):
             arr = old if value is None else np.broadcast_to(np.asarray(value, dtype=float), (NUM_JOINTS,)).copy()
             if not np.all(np.isfinite(arr)) or np.any(arr < 0):
                 raise ValueError(f"joint loop gain {name} must be finite and >= 0, got {value}")

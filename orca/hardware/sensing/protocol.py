@@ -78,7 +78,10 @@ ID_QUERY = b"ORCA_ID?\n"
 #: provisioned sensing-config code -> variant (``none`` = motors only)
 SENSING_CONFIGS: dict[int, str] = {1000: "none", 1500: "joint", 2000: "touch", 2500: "full"}
 VARIANT_CAPS: dict[str, tuple[bool, bool]] = {
-    "none": (False, False), "joint": (False, True), "touch": (True, False), "full": (True, True),
+    "none": (False, False),
+    "joint": (False, True),
+    "touch": (True, False),
+    "full": (True, True),
 }  # fmt: skip  (tactile, encoders)
 CONFIG_OF_VARIANT: dict[str, int] = {v: k for k, v in SENSING_CONFIGS.items()}
 

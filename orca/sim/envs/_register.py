@@ -18,7 +18,9 @@ def register_gym_envs() -> list[str]:
         assert task.env_id and task.entry_point
         if task.env_id not in gym.registry:
             gym.register(
-                id=task.env_id, entry_point=task.entry_point, max_episode_steps=task.max_episode_steps,
+                id=task.env_id,
+                entry_point=task.entry_point,
+                max_episode_steps=task.max_episode_steps,
                 kwargs={"task": task.name},
             )
         ids.append(task.env_id)

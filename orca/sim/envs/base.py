@@ -53,7 +53,6 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
 
         from orca.core.hand_model import default_hand_model
         from orca.sim.physics import HandIndex, load_model
-
         from orca.sim.viewer import has_display
 
         self.task: TaskSpec = task if isinstance(task, TaskSpec) else load_task(task or self.default_task)
@@ -63,8 +62,10 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         # env checker and vectorised envs read), and asking for `human` says why it cannot be
         modes = list(self.metadata["render_modes"]) if has_display() else ["rgb_array"]
         if render_mode == "human" and "human" not in modes:
-            raise OrcaError("render_mode='human' needs a display and none is set (DISPLAY/WAYLAND_DISPLAY): use "
-                            "render_mode='rgb_array' headless, or run from a desktop session")
+            raise OrcaError(
+                "render_mode='human' needs a display and none is set (DISPLAY/WAYLAND_DISPLAY): use "
+                "render_mode='rgb_array' headless, or run from a desktop session"
+            )
         self.render_mode = render_mode
         self.metadata = {**self.metadata, "render_modes": modes, "render_fps": self.task.render_fps}
         self._mj = mujoco
@@ -108,8 +109,9 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         if self.randomize_spec.enabled:
             from orca.sim.randomize import Randomizer
 
-            self._randomizer = Randomizer(self.randomize_spec, self.model, self.index.ctrl, self.index.qvel,
-                                          self._randomized_object())
+            self._randomizer = Randomizer(
+                self.randomize_spec, self.model, self.index.ctrl, self.index.qvel, self._randomized_object()
+            )
         self._reset_state({})
         obs = self._observation()
         self.observation_space = spaces.Box(-np.inf, np.inf, shape=obs.shape, dtype=np.float64)
@@ -129,8 +131,9 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         except ValidationError as e:
             err = e.errors()[0]
             where = ".".join(str(p) for p in err["loc"])
-            raise OrcaError(f"randomize{'.' + where if where else ''}: {err['msg']} (keys: "
-                            f"{', '.join(RandomizeSpec.model_fields)})") from None
+            raise OrcaError(
+                f"randomize{'.' + where if where else ''}: {err['msg']} (keys: {', '.join(RandomizeSpec.model_fields)})"
+            ) from None
 
     @property
     def randomization(self) -> Any:
@@ -180,7 +183,9 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         if options.get("hand_qpos") is not None:
             q: np.ndarray = np.asarray(options["hand_qpos"], dtype=np.float64).reshape(-1)
             if q.shape != self._lo.shape or not np.all(np.isfinite(q)):
-                raise OrcaError(f"reset option hand_qpos needs {len(self._lo)} finite joint angles (rad, canonical order)")
+                raise OrcaError(
+                    f"reset option hand_qpos needs {len(self._lo)} finite joint angles (rad, canonical order)"
+                )
         else:
             q = self.nominal_hand_pose()
         noise = float(options.get("hand_noise_rad", self._default_hand_noise()))
@@ -224,11 +229,15 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         d = self.data
         a = np.asarray(action, dtype=np.float64)
         if a.shape != self._lo.shape:
-            raise OrcaError(f"the action must be {len(self._lo)} joint targets (rad, canonical order), got shape {a.shape}")
+            raise OrcaError(
+                f"the action must be {len(self._lo)} joint targets (rad, canonical order), got shape {a.shape}"
+            )
         # rejected before anything is stepped (the state is untouched): a NaN would otherwise reach the servos
         if not np.isfinite(a.sum()):
-            raise OrcaError(f"the action holds NaN or inf ({a.tolist()}): give {len(self._lo)} finite joint targets "
-                            "(rad); nothing was stepped")
+            raise OrcaError(
+                f"the action holds NaN or inf ({a.tolist()}): give {len(self._lo)} finite joint targets "
+                "(rad); nothing was stepped"
+            )
         if self._randomizer is not None:
             a = self._randomizer.delay(a)
         # MuJoCo clamps each target into its actuator's ctrlrange (the ROM) inside the step, exactly like a clip
@@ -281,8 +290,9 @@ class OrcaSimEnv(gym.Env[np.ndarray, np.ndarray]):
         r = self._renderer_for(width or self.width, height or self.height)
         return r.render(self._mirror.sync(self.data), camera)
 
-    def render_cameras(self, cameras: tuple[str, ...] | list[str] | None = None,
-                       width: int | None = None, height: int | None = None) -> dict[str, np.ndarray]:
+    def render_cameras(
+        self, cameras: tuple[str, ...] | list[str] | None = None, width: int | None = None, height: int | None = None
+    ) -> dict[str, np.ndarray]:
         """Images of several cameras (default: the task's ``cameras``) at the same size."""
         r = self._renderer_for(width or self.width, height or self.height)
         return r.render_many(self._mirror.sync(self.data), tuple(cameras or self.task.cameras))

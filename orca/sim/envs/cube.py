@@ -60,8 +60,9 @@ class OrcaHandRightCubeOrientation(OrcaSimEnv):
         self._cube_body = mj.mj_name2id(self.model, mj.mjtObj.mjOBJ_BODY, "cube")
         joint = mj.mj_name2id(self.model, mj.mjtObj.mjOBJ_JOINT, "cube")
         if self._cube_body < 0 or joint < 0:
-            raise OrcaError(f"scene '{self.task.scene}' has no body/free joint named 'cube': use scene "
-                            f"cube_{self.task.side}")
+            raise OrcaError(
+                f"scene '{self.task.scene}' has no body/free joint named 'cube': use scene cube_{self.task.side}"
+            )
         if not self.index.contiguous or self.model.nq != 24 or self.model.nv != 23:
             raise OrcaError(f"scene '{self.scene}' must hold the hand (first, 17 joints) and the cube only (nq 24)")
         self._cube_qpos = int(self.model.jnt_qposadr[joint])
@@ -111,7 +112,9 @@ class OrcaHandRightCubeOrientation(OrcaSimEnv):
             try:
                 yaw = float(yaw_mode)
             except (TypeError, ValueError):
-                raise OrcaError(f"reset option cube_yaw must be 'random', 'fixed' or radians, not {yaw_mode!r}") from None
+                raise OrcaError(
+                    f"reset option cube_yaw must be 'random', 'fixed' or radians, not {yaw_mode!r}"
+                ) from None
         return _quat_mul(np.array([math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]), RED_DOWN)
 
     def _reset_state(self, options: dict[str, Any]) -> None:
@@ -133,13 +136,16 @@ class OrcaHandRightCubeOrientation(OrcaSimEnv):
                 raise OrcaError("reset option cube_quat must be a unit quaternion (w, x, y, z)")
             quat = quat / n
         else:
-            quat = self._cube_orientation(g, options.get("cube_yaw", spec.cube_yaw),
-                                          str(options.get("initial_red_face", spec.initial_red_face)))
+            quat = self._cube_orientation(
+                g, options.get("cube_yaw", spec.cube_yaw), str(options.get("initial_red_face", spec.initial_red_face))
+            )
         a = self._cube_qpos
-        d.qpos[a:a + 3] = pos
-        d.qpos[a + 3:a + 7] = quat
+        d.qpos[a : a + 3] = pos
+        d.qpos[a + 3 : a + 7] = quat
         if options.get("cube_velocity") is not None:
-            d.qvel[self._cube_qvel:self._cube_qvel + 6] = np.asarray(options["cube_velocity"], dtype=np.float64).reshape(6)
+            d.qvel[self._cube_qvel : self._cube_qvel + 6] = np.asarray(
+                options["cube_velocity"], dtype=np.float64
+            ).reshape(6)
         self._mj.mj_forward(self.model, d)
         settle = int(options.get("settle_steps", spec.settle_steps))
         if settle > 0:

@@ -1,13 +1,15 @@
-from google.protobuf.internal import containers as _containers
+from collections.abc import Iterable as _Iterable
+from collections.abc import Mapping as _Mapping
+from typing import ClassVar as _ClassVar
+
 from google.protobuf import descriptor as _descriptor
 from google.protobuf import message as _message
-from collections.abc import Iterable as _Iterable, Mapping as _Mapping
-from typing import ClassVar as _ClassVar, Optional as _Optional, Union as _Union
+from google.protobuf.internal import containers as _containers
 
 DESCRIPTOR: _descriptor.FileDescriptor
 
 class Pose(_message.Message):
-    __slots__ = ("px", "py", "pz", "qw", "qx", "qy", "qz", "frame")
+    __slots__ = ("frame", "px", "py", "pz", "qw", "qx", "qy", "qz")
     PX_FIELD_NUMBER: _ClassVar[int]
     PY_FIELD_NUMBER: _ClassVar[int]
     PZ_FIELD_NUMBER: _ClassVar[int]
@@ -24,10 +26,20 @@ class Pose(_message.Message):
     qy: float
     qz: float
     frame: str
-    def __init__(self, px: _Optional[float] = ..., py: _Optional[float] = ..., pz: _Optional[float] = ..., qw: _Optional[float] = ..., qx: _Optional[float] = ..., qy: _Optional[float] = ..., qz: _Optional[float] = ..., frame: _Optional[str] = ...) -> None: ...
+    def __init__(
+        self,
+        px: float | None = ...,
+        py: float | None = ...,
+        pz: float | None = ...,
+        qw: float | None = ...,
+        qx: float | None = ...,
+        qy: float | None = ...,
+        qz: float | None = ...,
+        frame: str | None = ...,
+    ) -> None: ...
 
 class HandFrame(_message.Message):
-    __slots__ = ("landmarks", "handedness", "source_time_ns", "wrist_pose", "epoch", "source", "sequence")
+    __slots__ = ("epoch", "handedness", "landmarks", "sequence", "source", "source_time_ns", "wrist_pose")
     LANDMARKS_FIELD_NUMBER: _ClassVar[int]
     HANDEDNESS_FIELD_NUMBER: _ClassVar[int]
     SOURCE_TIME_NS_FIELD_NUMBER: _ClassVar[int]
@@ -42,26 +54,40 @@ class HandFrame(_message.Message):
     epoch: int
     source: str
     sequence: int
-    def __init__(self, landmarks: _Optional[_Iterable[float]] = ..., handedness: _Optional[str] = ..., source_time_ns: _Optional[int] = ..., wrist_pose: _Optional[_Union[Pose, _Mapping]] = ..., epoch: _Optional[int] = ..., source: _Optional[str] = ..., sequence: _Optional[int] = ...) -> None: ...
+    def __init__(
+        self,
+        landmarks: _Iterable[float] | None = ...,
+        handedness: str | None = ...,
+        source_time_ns: int | None = ...,
+        wrist_pose: Pose | _Mapping | None = ...,
+        epoch: int | None = ...,
+        source: str | None = ...,
+        sequence: int | None = ...,
+    ) -> None: ...
 
 class Heartbeat(_message.Message):
     __slots__ = ()
     def __init__(self) -> None: ...
 
 class Envelope(_message.Message):
-    __slots__ = ("sent_time_ns", "frame", "heartbeat")
+    __slots__ = ("frame", "heartbeat", "sent_time_ns")
     SENT_TIME_NS_FIELD_NUMBER: _ClassVar[int]
     FRAME_FIELD_NUMBER: _ClassVar[int]
     HEARTBEAT_FIELD_NUMBER: _ClassVar[int]
     sent_time_ns: int
     frame: HandFrame
     heartbeat: Heartbeat
-    def __init__(self, sent_time_ns: _Optional[int] = ..., frame: _Optional[_Union[HandFrame, _Mapping]] = ..., heartbeat: _Optional[_Union[Heartbeat, _Mapping]] = ...) -> None: ...
+    def __init__(
+        self,
+        sent_time_ns: int | None = ...,
+        frame: HandFrame | _Mapping | None = ...,
+        heartbeat: Heartbeat | _Mapping | None = ...,
+    ) -> None: ...
 
 class StreamSummary(_message.Message):
-    __slots__ = ("frames_received", "frames_dropped")
+    __slots__ = ("frames_dropped", "frames_received")
     FRAMES_RECEIVED_FIELD_NUMBER: _ClassVar[int]
     FRAMES_DROPPED_FIELD_NUMBER: _ClassVar[int]
     frames_received: int
     frames_dropped: int
-    def __init__(self, frames_received: _Optional[int] = ..., frames_dropped: _Optional[int] = ...) -> None: ...
+    def __init__(self, frames_received: int | None = ..., frames_dropped: int | None = ...) -> None: ...

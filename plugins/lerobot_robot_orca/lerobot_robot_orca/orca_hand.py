@@ -97,7 +97,11 @@ class OrcaHand(Robot):
 
         names = OptionNames(port="--robot.port=<device>", calibration="--robot.calibration_dir=<folder>")
         return SerialOrcaHand(
-            hand=cfg.hand, side=cfg.side, port=cfg.port, baudrate=cfg.baudrate, calibration_path=self._calibration_path,
+            hand=cfg.hand,
+            side=cfg.side,
+            port=cfg.port,
+            baudrate=cfg.baudrate,
+            calibration_path=self._calibration_path,
             option_names=names,
         )
 

@@ -65,9 +65,9 @@ class OrcaHumanHand(Teleoperator):
     def connect(self, calibrate: bool = True) -> None:
         if self._thread is not None:
             raise DeviceAlreadyConnectedError(f"{self} is already connected")
+        from orca.api.publish import make_source
         from orca.core.hand_model import load_hand_model
         from orca.retarget import Retargeter
-        from orca.api.publish import make_source
 
         overrides = [o if o.startswith("source.") else f"source.{o}" for o in self.config.source_overrides]
         self._source = make_source(self.config.source, overrides)

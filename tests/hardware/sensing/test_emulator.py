@@ -51,7 +51,10 @@ def test_touch_board_answers_registers_byte_exact_at_its_baud_only(board_for):
         ser.write(p.INFO_QUERY)
         assert ser.read_until(b"\n") == b"ORCA:SENSOR;SIDE=R;HW=2;FW=12;SN=EMU-0001;BID=e0e0e0e0;CFG=2000\n"
     # the tactile adapter runs at 921600: silence at 2 Mbaud
-    with SensingLink(b.port, 2_000_000) as link, pytest.raises(SensingError, match="did not answer a register read at 0x0010"):
+    with (
+        SensingLink(b.port, 2_000_000) as link,
+        pytest.raises(SensingError, match="did not answer a register read at 0x0010"),
+    ):
         link.read_register(p.ADDR_CONNECTED, 4, attempts=2)
 
 
