@@ -11,7 +11,7 @@ stale_after_s: 0.25
 bus_retries: 2
 bus_watchdog_s: 0.1      # Dynamixel: motors stop by themselves this long after the host goes silent (kill -9); 0 = off
 fast_read: true
-overlap_bus: true        # split-phase ticks: goals + read request sent at the end of a tick, reply collected at the next
+overlap_bus: false       # opt-in (the command watchdog hold is wrong with it: known bug) split-phase ticks: goals + read request sent at the end of a tick, reply collected at the next
 max_current_ma: null    # null = the hand model's max_current_ma
 move_to_neutral: false
 cameras: null           # recorded cameras, {name: OpenCV index | /dev/video path | URL}, e.g. {top: 0, wrist: 2}

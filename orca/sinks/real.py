@@ -1,7 +1,7 @@
 """Sink ``real``: the Orcahand on its motor bus (:class:`orca.hardware.hand.OrcaHand`), at the scheduler's rate.
 
 Each tick is one SYNC_WRITE of the goals (when a fresh command came) and one sync read of positions, currents
-and temperatures.  With ``overlap_bus`` (the default) the tick never waits for the wire: it collects the reply to
+and temperatures.  With ``overlap_bus`` (opt-in: with it the command watchdog's hold is not yet right) the tick never waits for the wire: it collects the reply to
 the request the previous tick sent, then sends its goals with the next request (see ``OrcaHand.command``), so
 the ~4 ms of wire time at 1 Mbaud overlaps the sleep between ticks instead of lengthening every tick.  Safety on top of the hand's own (thermal hold, fault recovery, stale-read guard): a command
 watchdog holds the hand where it is when no fresh command arrives for ``watchdog_s``, and shutdown (end of run,
@@ -39,7 +39,7 @@ class RealSinkConfig(ComponentConfig):
     )
     fast_read: bool = Field(True, description="Dynamixel FAST_SYNC_READ (firmware v46+), with fallback")
     overlap_bus: bool = Field(
-        True,
+        False,
         description="split-phase ticks: send goals + the read request at the end of a "
         "tick, collect the reply at the next (no wait for the wire; the state is one tick old)",
     )
