@@ -1,6 +1,6 @@
 """Derive the shipped CAD assets (visual meshes, collision geometry, inertias) from the published Orcahand v2 CAD.
 
-    python -m orca.sim.generate --meshes ../shared/assets/orcahand_description_v2   # derive, then regenerate models/
+    python -m orca.sim.generate --meshes PATH/orcahand_description_v2  # derive, then regenerate models/
 
 The source is the official ``orcahand_description`` ``v2/`` folder (MIT): its URDF places every STL part in its
 link frame (the URDF link frames are this package's link frames, checked here to 0.5 mm), the STLs are in mm.  This

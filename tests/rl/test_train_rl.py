@@ -12,8 +12,13 @@ import json
 import numpy as np
 import pytest
 
-pytest.importorskip("brax")
-jax = pytest.importorskip("jax")
+pytest.importorskip(
+    "brax",
+    reason="the rl extra is not installed (pip install orca[rl]; it needs mujoco 4.1, so the lock leaves it out)",
+)
+jax = pytest.importorskip(
+    "jax", reason="the rl extra is not installed (pip install orca[rl]; it needs mujoco 4.1, so the lock leaves it out)"
+)
 
 TINY = ["num_envs=2", "batch_size=2", "num_minibatches=1", "unroll_length=4", "num_updates_per_batch=1",
         "episode_length=8", "num_evals=2", "num_eval_envs=2", "policy_hidden=[16]", "value_hidden=[16]"]  # fmt: skip

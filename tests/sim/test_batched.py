@@ -10,8 +10,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-jax = pytest.importorskip("jax")
-pytest.importorskip("mujoco.mjx")
+jax = pytest.importorskip(
+    "jax", reason="the rl extra is not installed (pip install orca[rl]; it needs mujoco 4.1, so the lock leaves it out)"
+)
+pytest.importorskip(
+    "mujoco.mjx",
+    reason="the rl extra is not installed (pip install orca[rl]; it needs mujoco 4.1, so the lock leaves it out)",
+)
 
 #: env steps (10 ms each) compared
 N_STEPS = 30

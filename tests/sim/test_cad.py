@@ -134,8 +134,8 @@ def test_cube_scenes_keep_the_dynamics_the_plan_was_optimised_on():
 
 
 def test_meshes_from_a_folder_that_is_not_the_cad_is_one_clear_error(tmp_path, capsys):
-    pytest.importorskip("trimesh")
-    pytest.importorskip("fast_simplification")
+    pytest.importorskip("trimesh", reason="the cad extra is not installed (pip install orca[cad])")
+    pytest.importorskip("fast_simplification", reason="the cad extra is not installed (pip install orca[cad])")
     from orca.sim.generate import main
 
     assert main(["--meshes", str(tmp_path)]) == 2
