@@ -25,6 +25,8 @@ import os
 import shutil
 from pathlib import Path
 
+from orca.record.versions import fsync_path
+
 JOURNAL_NAME = ".orca-journal.json"
 BACKUP_DIR = ".orca-journal"
 #: files LeRobot rewrites in place when an episode is saved
@@ -57,20 +59,7 @@ def _atomic_write_json(path: Path, data: object) -> None:
         f.flush()
         os.fsync(f.fileno())
     os.replace(tmp, path)
-    _fsync_dir(path.parent)
-
-
-def _fsync_dir(path: Path) -> None:
-    try:
-        fd = os.open(path, os.O_RDONLY)
-    except OSError:
-        return
-    try:
-        os.fsync(fd)
-    except OSError:
-        pass
-    finally:
-        os.close(fd)
+    fsync_path(path.parent, directory=True)
 
 
 class EpisodeJournal:
@@ -107,23 +96,15 @@ class EpisodeJournal:
         before = set(state["files"])
         for rel in _files(self.root):
             if rel not in before or rel in REWRITTEN:
-                _fsync_file(self.root / rel)
+                fsync_path(self.root / rel)
         for d in {(self.root / rel).parent for rel in _files(self.root)}:
-            _fsync_dir(d)
+            fsync_path(d, directory=True)
         self.path.unlink()
-        _fsync_dir(self.root)
+        fsync_path(self.root, directory=True)
         shutil.rmtree(self.backup, ignore_errors=True)
 
     def rollback(self) -> None:
         recover(self.root)
-
-
-def _fsync_file(path: Path) -> None:
-    try:
-        with open(path, "rb+") as f:
-            os.fsync(f.fileno())
-    except OSError:
-        pass
 
 
 def recover(root: Path | str) -> bool:

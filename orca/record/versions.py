@@ -33,7 +33,8 @@ _NAME = re.compile(r"^v(\d{6})$")
 LINKED_DIRS = ("data", "videos")
 
 
-def _fsync(path: Path, *, directory: bool = False) -> None:
+def fsync_path(path: Path, *, directory: bool = False) -> None:
+    """fsync a file or (``directory=True``) a folder's entries, best effort: a filesystem that cannot is skipped."""
     try:
         fd = os.open(path, os.O_RDONLY | (os.O_DIRECTORY if directory else 0))
     except OSError:
@@ -151,7 +152,7 @@ class DatasetVersions:
         old = self.root.parent / f".{self.root.name}.adopted.tmp"
         link = self._make_link(version)
         if _exchange(link, self.root):  # root is our link, `link` holds the old folder: one atomic step
-            _fsync(self.root.parent, directory=True)
+            fsync_path(self.root.parent, directory=True)
             shutil.rmtree(link, ignore_errors=True)
             return
         link.unlink()
@@ -196,7 +197,7 @@ class DatasetVersions:
 
     def _point_to(self, version: Path) -> None:
         os.replace(self._make_link(version), self.root)
-        _fsync(self.root.parent, directory=True)
+        fsync_path(self.root.parent, directory=True)
 
     @staticmethod
     def _sync_new(version: Path) -> None:
@@ -207,7 +208,7 @@ class DatasetVersions:
                 p = Path(dirpath) / name
                 try:
                     if p.stat().st_nlink == 1:
-                        _fsync(p)
+                        fsync_path(p)
                 except OSError:
                     pass
-            _fsync(Path(dirpath), directory=True)
+            fsync_path(Path(dirpath), directory=True)
